@@ -1,0 +1,20 @@
+//! # tumble
+//!
+//! Exact torque-free rotation of triaxial small bodies in non-principal-axis ("tumbling") rotation,
+//! following Samarasinha & Mueller, *Component periods of non-principal-axis rotation and their
+//! manifestations in the lightcurves of asteroids and bare cometary nuclei*.
+//!
+//! Conventions (frames, the L- and S-conventions for Euler angles, units) are fixed in
+//! `CONVENTIONS.md` of the project; the short version:
+//! - quantities are per unit mass (`I/mu`, `E/mu`, `M/mu`), lengths in km, time in days, angles in
+//!   radians;
+//! - the elliptic parameter is always **m = k^2**, never the modulus k;
+//! - body axes are (l, i, s) with `I_l <= I_i <= I_s`, the inertial Z axis is along the angular
+//!   momentum.
+//!
+//! Modules follow the pipeline: [`elliptic`] (Jacobi functions and elliptic integrals),
+//! [`dynamics`] (bodies, spin states, Euler angles, component periods, the inverse problem).
+
+pub mod dynamics;
+pub mod elliptic;
+pub mod tolerances;
