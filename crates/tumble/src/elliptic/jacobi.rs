@@ -1,0 +1,336 @@
+//! Jacobi elliptic functions for one fixed parameter m, by descending Landen transformations.
+
+use super::carlson::{rd, rf, rj};
+use super::dd::{Dd, FRAC_PI_2_DD, two_prod, two_sum};
+use super::{EllipticError, SnCnDn, check_m, check_mc, complete_e_mc, complete_pi_mc};
+
+/// Upper bound on the number of Landen steps. Each step roughly squares the complementary modulus
+/// on the way down from m near 1 (k'_{i+1} = 2 sqrt(k'_i)/(1 + k'_i)) and then squares m/16 once m
+/// is small, so even the smallest positive mc (4.9e-324) needs only 13 steps.
+const MAX_LEVELS: usize = 16;
+
+/// The descent stops once m_N <= this; the first-order small-m formulas (DLMF 22.10.1-3) then have
+/// a truncation error O(m_N^2) <= 2^-60, below the rounding error.
+const BOTTOM_M: f64 = 9.313_225_746_154_785e-10; // 2^-30
+
+/// Precomputed data for one parameter `m = k^2` (the parameter, never the modulus k).
+///
+/// Construction runs the descending Landen (Gauss) sequence k_{i+1} = (1 - k'_i)/(1 + k'_i) in
+/// double-double, carrying the complementary moduli k'_i directly so nothing cancels as m -> 1,
+/// and computes K(m) = (pi/2) prod(1 + k_i) (1 + m_N/4 + 9 m_N^2/64) in double-double for the
+/// argument reduction. See the module documentation for the algorithm and its accuracy.
+///
+/// ```
+/// use tumble::elliptic::Jacobi;
+///
+/// let jac = Jacobi::new(0.5).unwrap();
+/// let k = jac.quarter_period();
+/// assert!((k - 1.854_074_677_301_372).abs() < 1e-15);
+/// let f = jac.sn_cn_dn(0.3);
+/// assert!((f.sn * f.sn + f.cn * f.cn - 1.0).abs() < 1e-15);
+/// assert!((f.dn * f.dn + 0.5 * f.sn * f.sn - 1.0).abs() < 1e-15);
+/// // sn(K) = 1 and cn(K) = 0, dn(K) = sqrt(1 - m)
+/// let at_k = jac.sn_cn_dn(k);
+/// assert!((at_k.sn - 1.0).abs() < 1e-15 && at_k.cn.abs() < 1e-15);
+/// // the amplitude is continuous: am(u + 2K) = am(u) + pi
+/// assert!((jac.am(0.3 + 2.0 * k) - jac.am(0.3) - std::f64::consts::PI).abs() < 1e-14);
+/// ```
+#[derive(Debug, Clone)]
+pub struct Jacobi {
+    m: f64,
+    mc: f64,
+    /// Number of Landen steps N.
+    levels: usize,
+    /// k_i for i = 1..=N (index i-1).
+    k: [f64; MAX_LEVELS],
+    /// 1 - k_i, computed as 2 k'_{i-1}/(1 + k'_{i-1}) without cancellation.
+    omk: [f64; MAX_LEVELS],
+    /// Parameter m_N at the bottom of the descent.
+    m_bottom: f64,
+    /// Complementary modulus k'_N at the bottom.
+    kc_bottom: f64,
+    /// K(m_N) in double-double.
+    k_bottom: Dd,
+    /// 1 / prod(1 + k_i): maps u to the bottom argument.
+    inv_scale: Dd,
+    /// K(m) in double-double.
+    quarter: Dd,
+    /// 1/K(m) rounded, for the quotient estimate.
+    inv_quarter: f64,
+    /// E(m).
+    e: f64,
+}
+
+/// Functions of the reduced argument r = u - 2K j with |r| <= K (so cn r >= 0), and j.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Reduced {
+    pub j: f64,
+    pub sn: f64,
+    pub cn: f64,
+    pub dn: f64,
+}
+
+impl Jacobi {
+    /// Data for parameter `m = k^2`, `0 <= m < 1`.
+    pub fn new(m: f64) -> Result<Jacobi, EllipticError> {
+        check_m(m)?;
+        // 1 - m is exact in double-double.
+        let (h, l) = two_sum(1.0, -m);
+        Ok(Self::build(m, Dd::from_f64(m), Dd::new(h, l)))
+    }
+
+    /// Data for the complementary parameter `mc = 1 - m`, `0 < mc <= 1`. The value mc is used
+    /// exactly; `m()` returns the rounded `1 - mc`.
+    pub fn from_mc(mc: f64) -> Result<Jacobi, EllipticError> {
+        check_mc(mc)?;
+        let (h, l) = two_sum(1.0, -mc);
+        Ok(Self::build(h + l, Dd::new(h, l), Dd::from_f64(mc)))
+    }
+
+    fn build(m: f64, m_dd: Dd, mc_dd: Dd) -> Jacobi {
+        let one = Dd::from_f64(1.0);
+        let mut k = [0.0; MAX_LEVELS];
+        let mut omk = [0.0; MAX_LEVELS];
+        let mut scale = one;
+        let mut mi = m_dd;
+        let mut kci = mc_dd.sqrt();
+        let mut levels = 0;
+        while mi.hi > BOTTOM_M && levels < MAX_LEVELS {
+            let opk = one.add(kci);
+            // k_{i+1} = (1 - k'_i)/(1 + k'_i) = m_i/(1 + k'_i)^2: no cancellation for small m_i.
+            let knext = mi.div(opk.mul(opk));
+            let omk_next = kci.mul_f64(2.0).div(opk);
+            let kc_next = kci.sqrt().mul_f64(2.0).div(opk);
+            k[levels] = knext.to_f64();
+            omk[levels] = omk_next.to_f64();
+            scale = scale.mul(one.add(knext));
+            mi = knext.mul(knext);
+            kci = kc_next;
+            levels += 1;
+        }
+        let mb = mi.to_f64();
+        // K(m_N) = (pi/2)(1 + m/4 + 9 m^2/64 + ...); the m^3 term is below 2^-90.
+        let series = one.add(Dd::from_f64(mb * 0.25 + mb * mb * (9.0 / 64.0)));
+        let k_bottom = FRAC_PI_2_DD.mul(series);
+        let quarter = k_bottom.mul(scale);
+        let mc = mc_dd.to_f64();
+        Jacobi {
+            m,
+            mc,
+            levels,
+            k,
+            omk,
+            m_bottom: mb,
+            kc_bottom: kci.to_f64(),
+            k_bottom,
+            inv_scale: one.div(scale),
+            quarter,
+            inv_quarter: 1.0 / quarter.hi,
+            e: complete_e_mc(m, mc),
+        }
+    }
+
+    /// The parameter m = k^2.
+    pub fn m(&self) -> f64 {
+        self.m
+    }
+
+    /// The complementary parameter mc = 1 - m.
+    pub fn mc(&self) -> f64 {
+        self.mc
+    }
+
+    /// The quarter period K(m) (rounded from the double-double value used for reduction).
+    pub fn quarter_period(&self) -> f64 {
+        self.quarter.to_f64()
+    }
+
+    /// The complete integral of the second kind E(m).
+    pub fn complete_e(&self) -> f64 {
+        self.e
+    }
+
+    /// The complete integral of the third kind Pi(n | m), n < 1.
+    pub fn complete_pi(&self, n: f64) -> Result<f64, EllipticError> {
+        complete_pi_mc(n, self.m, self.mc, self.quarter_period())
+    }
+
+    /// sn, cn, dn at parameter m for any finite u (reduction modulo 4K in double-double).
+    ///
+    /// A non-finite u gives NaN components (never a panic).
+    #[inline]
+    pub fn sn_cn_dn(&self, u: f64) -> SnCnDn {
+        let r = self.reduce(u);
+        // sn(r + 2Kj) = (-1)^j sn r, cn likewise, dn is 2K-periodic.
+        let odd = (r.j * 0.5).fract() != 0.0;
+        let sign = if odd { -1.0 } else { 1.0 };
+        SnCnDn {
+            sn: sign * r.sn,
+            cn: sign * r.cn,
+            dn: r.dn,
+        }
+    }
+
+    /// The continuous amplitude am(u): odd, increasing, am(u + 2K) = am(u) + pi.
+    ///
+    /// A non-finite u gives NaN.
+    #[inline]
+    pub fn am(&self, u: f64) -> f64 {
+        let r = self.reduce(u);
+        // |r| <= K so cn r >= 0 and atan2 lies in [-pi/2, pi/2].
+        r.j * std::f64::consts::PI + r.sn.atan2(r.cn)
+    }
+
+    /// Pi(n; am u | m) with continuous amplitude: for u = 2Kj + r, |r| <= K, this is
+    /// 2 j Pi(n|m) + Pi(n; am r | m). `complete_pi` must be `self.complete_pi(n)`.
+    ///
+    /// Valid for n < 1; for n >= 1 or a non-finite u the result is NaN or infinite.
+    #[inline]
+    pub fn pi_am(&self, n: f64, complete_pi: f64, u: f64) -> f64 {
+        let r = self.reduce(u);
+        let base = if r.j == 0.0 {
+            0.0
+        } else {
+            2.0 * r.j * complete_pi
+        };
+        base + pi_from_scd(n, self.m, self.mc, r.sn, r.cn, r.dn)
+    }
+
+    /// E(am u | m) with continuous amplitude: 2 j E(m) + E(am r | m).
+    ///
+    /// A non-finite u gives NaN.
+    #[inline]
+    pub fn e_am(&self, u: f64) -> f64 {
+        let r = self.reduce(u);
+        let base = if r.j == 0.0 { 0.0 } else { 2.0 * r.j * self.e };
+        base + e_from_scd(self.m, self.mc, r.sn, r.cn, r.dn)
+    }
+
+    /// Reduce u = 2K j + r with |r| <= K and return j with sn, cn, dn of r.
+    #[inline]
+    pub(crate) fn reduce(&self, u: f64) -> Reduced {
+        // Quarter-period count q (nearest integer) and remainder u - qK in double-double.
+        let q = (u * self.inv_quarter).round();
+        let (p, e) = two_prod(q, self.quarter.hi);
+        let (s, f) = two_sum(u, -p);
+        let rem = Dd::new(s, f - e - q * self.quarter.lo);
+        // Bottom argument t = (u - qK) / prod(1 + k_i), |t| <~ K_N/2 ~ pi/4.
+        let t = rem.mul(self.inv_scale).to_f64();
+        let (sn, cn, dn) = self.bottom(t);
+        // Whether q is odd, and which way to round it to an even number of quarters 2j.
+        let half = q * 0.5;
+        let q_odd = half.fract() != 0.0;
+        let (j, s0, c0, d0) = if !q_odd {
+            (half, sn, cn, dn)
+        } else {
+            // r = K + tP (t <= 0) or -K + tP (t > 0); shift formulas for +K and -K.
+            let kc = self.kc_bottom;
+            let inv_d = 1.0 / dn;
+            if t <= 0.0 {
+                (half - 0.5, cn * inv_d, -kc * sn * inv_d, kc * inv_d)
+            } else {
+                (half + 0.5, -cn * inv_d, kc * sn * inv_d, kc * inv_d)
+            }
+        };
+        let (s, c, d) = self.ascend(s0, c0, d0);
+        Reduced {
+            j,
+            sn: s,
+            cn: c,
+            dn: d,
+        }
+    }
+
+    /// sn, cn, dn at the bottom parameter m_N <= 2^-30 (DLMF 22.10.1-22.10.3).
+    #[inline(always)]
+    fn bottom(&self, t: f64) -> (f64, f64, f64) {
+        let (s, c) = t.sin_cos();
+        let mq = 0.25 * self.m_bottom;
+        let w = mq * (t - s * c);
+        (s - w * c, c + w * s, 1.0 - 2.0 * mq * s * s)
+    }
+
+    /// Climb the Landen ladder from level N to level 0 (DLMF 22.7.2-22.7.3, with
+    /// 1 - k sn^2 written as (1 - k) + k cn^2 so dn keeps relative accuracy near its minimum).
+    #[inline(always)]
+    fn ascend(&self, mut s: f64, mut c: f64, mut d: f64) -> (f64, f64, f64) {
+        let mut i = self.levels;
+        while i > 0 {
+            i -= 1;
+            let k = self.k[i];
+            let inv = 1.0 / (1.0 + k * s * s);
+            let s_new = (1.0 + k) * s * inv;
+            let c_new = c * d * inv;
+            let d_new = (self.omk[i] + k * c * c) * inv;
+            s = s_new;
+            c = c_new;
+            d = d_new;
+        }
+        (s, c, d)
+    }
+
+    /// K(m_N) at the bottom level (used by tests of the construction).
+    #[cfg(test)]
+    pub(crate) fn bottom_quarter(&self) -> f64 {
+        self.k_bottom.to_f64()
+    }
+}
+
+/// Pi(n; phi | m) for |phi| <= pi/2 given s = sin phi, c = cos phi >= 0, d = sqrt(1 - m s^2).
+#[inline]
+pub(crate) fn pi_from_scd(n: f64, m: f64, mc: f64, s: f64, c: f64, d: f64) -> f64 {
+    if s == 0.0 {
+        return s;
+    }
+    let x = c * c;
+    let y = d * d;
+    let s2 = s * s;
+    if n > 0.0 {
+        // 1 - n s^2 = (1 - n) + n c^2: both terms positive, no cancellation as n, s -> 1.
+        let p = (1.0 - n) + n * x;
+        s * rf(x, y, 1.0) + (n / 3.0) * s * s2 * rj(x, y, 1.0, p)
+    } else if n == 0.0 {
+        s * rf(x, y, 1.0)
+    } else {
+        pi_negative_n(n, m, mc, s, x, y)
+    }
+}
+
+/// Pi(n; phi | m) for n < 0, in the direct Carlson form (DLMF 19.25.14).
+#[inline]
+fn pi_negative_n(n: f64, _m: f64, _mc: f64, s: f64, x: f64, y: f64) -> f64 {
+    let s2 = s * s;
+    let p = 1.0 - n * s2;
+    s * rf(x, y, 1.0) + (n / 3.0) * s * s2 * rj(x, y, 1.0, p)
+}
+
+/// E(phi | m) for |phi| <= pi/2 given s, c >= 0, d, in the all-positive form
+/// E = mc s R_F(c^2, d^2, 1) + (m mc/3) s^3 R_D(c^2, 1, d^2) + m s c/d (from DLMF 19.25.10),
+/// which avoids the cancellation of R_F - (m/3) R_D when m -> 1 and phi -> pi/2.
+#[inline]
+pub(crate) fn e_from_scd(m: f64, mc: f64, s: f64, c: f64, d: f64) -> f64 {
+    if s == 0.0 {
+        return s;
+    }
+    let x = c * c;
+    let y = d * d;
+    let mut val = m * s * c / d;
+    val += mc * s * rf(x, y, 1.0);
+    if m != 0.0 {
+        val += (m * mc / 3.0) * s * s * s * rd(x, 1.0, y);
+    }
+    val
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bottom_quarter_is_near_pi_over_2() {
+        for m in [0.0, 0.3, 0.9, 1.0 - 1e-12] {
+            let j = Jacobi::new(m).unwrap();
+            assert!((j.bottom_quarter() - std::f64::consts::FRAC_PI_2).abs() < 1e-9);
+        }
+    }
+}
