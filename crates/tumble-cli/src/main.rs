@@ -8,7 +8,11 @@ use serde_json::{Value, json};
 use tumble::dynamics::{Body, Mode, PeriodSolutions, SpinState, solve_periods_l, solve_periods_s};
 
 #[derive(Parser)]
-#[command(name = "tumble", version, about = "Tumbling (NPA) rotation of asteroids and comet nuclei")]
+#[command(
+    name = "tumble",
+    version,
+    about = "Tumbling (NPA) rotation of asteroids and comet nuclei"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -72,7 +76,10 @@ struct SpinArgs {
 fn parse_triple(s: &str) -> Result<[f64; 3], String> {
     let parts: Vec<&str> = s.split(',').map(str::trim).collect();
     if parts.len() != 3 {
-        return Err(format!("expected three comma-separated numbers, got {} in {s:?}", parts.len()));
+        return Err(format!(
+            "expected three comma-separated numbers, got {} in {s:?}",
+            parts.len()
+        ));
     }
     let mut out = [0.0; 3];
     for (k, p) in parts.iter().enumerate() {
@@ -121,7 +128,9 @@ fn state_from(args: &SpinArgs, body: &Body) -> Result<(SpinState, Option<PeriodS
         l_pair.0.is_some() || l_pair.1.is_some(),
         s_pair.0.is_some() || s_pair.1.is_some(),
         args.omega_rad_per_day.is_some(),
-        args.energy_km2_per_day2.is_some() || args.momentum_km2_per_day.is_some() || args.m2e_km2.is_some(),
+        args.energy_km2_per_day2.is_some()
+            || args.momentum_km2_per_day.is_some()
+            || args.m2e_km2.is_some(),
     ];
     if forms.iter().filter(|&&f| f).count() != 1 {
         bail!(
@@ -136,7 +145,10 @@ fn state_from(args: &SpinArgs, body: &Body) -> Result<(SpinState, Option<PeriodS
         };
         let mode = mode()?;
         let sols = solve_periods_l(body, p_phi, p_psi);
-        let state = sols.get(mode).clone().with_context(|| format!("no {mode} state has these periods"))?;
+        let state = sols
+            .get(mode)
+            .clone()
+            .with_context(|| format!("no {mode} state has these periods"))?;
         return Ok((state, Some(sols)));
     }
     if forms[1] {
@@ -145,14 +157,22 @@ fn state_from(args: &SpinArgs, body: &Body) -> Result<(SpinState, Option<PeriodS
         };
         let mode = mode()?;
         let sols = solve_periods_s(body, p_phi, p_psi);
-        let state = sols.get(mode).clone().with_context(|| format!("no {mode} state has these periods"))?;
+        let state = sols
+            .get(mode)
+            .clone()
+            .with_context(|| format!("no {mode} state has these periods"))?;
         return Ok((state, Some(sols)));
     }
     if args.mode.is_some() {
-        bail!("--mode applies to a state given by periods; the other forms determine the mode themselves");
+        bail!(
+            "--mode applies to a state given by periods; the other forms determine the mode themselves"
+        );
     }
     if let Some(w) = args.omega_rad_per_day {
-        return Ok((SpinState::from_omega(body, w).context("--omega-rad-per-day")?, None));
+        return Ok((
+            SpinState::from_omega(body, w).context("--omega-rad-per-day")?,
+            None,
+        ));
     }
     let energy = args
         .energy_km2_per_day2
@@ -219,7 +239,10 @@ fn run_spin(args: &SpinArgs) -> Result<()> {
                 println!("The same periods are also met in {}:", o.mode());
                 print_state(o);
             }
-            (Ok(o), false) => println!("\nnote: the same periods are also met in {} (show it with --both)", o.mode()),
+            (Ok(o), false) => println!(
+                "\nnote: the same periods are also met in {} (show it with --both)",
+                o.mode()
+            ),
             (Err(e), _) => println!("\nnote: not admissible in {}: {e}", state.mode().other()),
         }
     }
@@ -232,15 +255,37 @@ fn print_state(state: &SpinState) {
     println!("mode                {}", state.mode());
     println!("I_l, I_i, I_s       {l:.9}, {i:.9}, {s:.9} km^2 (per unit mass)");
     println!("M^2/2E              {:.12} km^2", state.m2e_km2());
-    println!("k^2                 {:.15}  (1 - k^2 = {:.6e})", state.k2(), state.k2_complement());
+    println!(
+        "k^2                 {:.15}  (1 - k^2 = {:.6e})",
+        state.k2(),
+        state.k2_complement()
+    );
     println!("x                   {:.12}", state.x());
-    println!("E/mu                {:.12} km^2/day^2", state.energy_km2_per_day2());
-    println!("M/mu                {:.12} km^2/day", state.momentum_km2_per_day());
+    println!(
+        "E/mu                {:.12} km^2/day^2",
+        state.energy_km2_per_day2()
+    );
+    println!(
+        "M/mu                {:.12} km^2/day",
+        state.momentum_km2_per_day()
+    );
     println!();
-    println!("{:<10} {:>20} {:>20}", "period", "L-convention [d]", "S-convention [d]");
-    println!("{:<10} {:>20.12} {:>20.12}", "P_psi", p.psi_days, p.psi_days);
-    println!("{:<10} {:>20.12} {:>20.12}", "P_theta", p.theta_l_days, p.theta_s_days);
-    println!("{:<10} {:>20.12} {:>20.12}", "P_phi", p.phi_l_days, p.phi_s_days);
+    println!(
+        "{:<10} {:>20} {:>20}",
+        "period", "L-convention [d]", "S-convention [d]"
+    );
+    println!(
+        "{:<10} {:>20.12} {:>20.12}",
+        "P_psi", p.psi_days, p.psi_days
+    );
+    println!(
+        "{:<10} {:>20.12} {:>20.12}",
+        "P_theta", p.theta_l_days, p.theta_s_days
+    );
+    println!(
+        "{:<10} {:>20.12} {:>20.12}",
+        "P_phi", p.phi_l_days, p.phi_s_days
+    );
 }
 
 /// The paper's Table 1: (mode, semi-axes km, P_phi_L, P_psi_L days), with the cases that share them.
@@ -272,7 +317,9 @@ fn run_table1(json_out: bool) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&list)?);
         return Ok(());
     }
-    println!("Table 1 of Samarasinha & Mueller: rotation states solved from the L-convention periods");
+    println!(
+        "Table 1 of Samarasinha & Mueller: rotation states solved from the L-convention periods"
+    );
     println!(
         "{:<16} {:<12} {:>10} {:>10} {:>10} {:>10} {:>10} {:>14}",
         "cases", "semi-axes", "P_phi_L", "P_psi", "P_phi_S", "P_th_L", "P_th_S", "k^2"

@@ -84,7 +84,11 @@ pub struct RatioBound {
 }
 
 /// The minimum of `P_psi/P_phi` for a shape, mode and convention (A57, A83 and eq 12).
-pub fn ratio_bound(body: &Body, mode: Mode, convention: Convention) -> Result<RatioBound, DynamicsError> {
+pub fn ratio_bound(
+    body: &Body,
+    mode: Mode,
+    convention: Convention,
+) -> Result<RatioBound, DynamicsError> {
     check_mode_exists(body, mode)?;
     // The bounds on the ratio do not depend on M.
     let b = PeriodBounds::new(body, mode, 1.0);

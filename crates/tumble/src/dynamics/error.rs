@@ -20,7 +20,12 @@ pub enum DynamicsError {
         "moments (I_l, I_i, I_s) = ({i_l}, {i_i}, {i_s}) km^2 violate the triangle inequality \
          I_l + I_i >= I_s by {excess} km^2: no rigid body has them"
     )]
-    TriangleInequality { i_l: f64, i_i: f64, i_s: f64, excess: f64 },
+    TriangleInequality {
+        i_l: f64,
+        i_i: f64,
+        i_s: f64,
+        excess: f64,
+    },
     /// The body is a sphere (all moments equal): every rotation is about a principal axis and
     /// there is no precession, so the component periods are undefined.
     #[error(
@@ -55,7 +60,12 @@ pub enum DynamicsError {
         "M^2/2E = {m2e} km^2 lies outside [I_l, I_s] = [{i_l}, {i_s}] km^2 by {excess} km^2: \
          no rotation of this body has this energy and angular momentum"
     )]
-    ImpossibleState { m2e: f64, i_l: f64, i_s: f64, excess: f64 },
+    ImpossibleState {
+        m2e: f64,
+        i_l: f64,
+        i_s: f64,
+        excess: f64,
+    },
     /// The state is exactly on the separatrix `M^2/2E = I_i`: the motion is asymptotic and its
     /// periods are infinite.
     #[error(

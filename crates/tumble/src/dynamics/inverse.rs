@@ -52,7 +52,12 @@ pub fn solve_periods_s(body: &Body, p_phi_s_days: f64, p_psi_days: f64) -> Perio
     }
 }
 
-fn state_at_logit(body: &Body, mode: Mode, s: f64, energy: f64) -> Result<SpinState, DynamicsError> {
+fn state_at_logit(
+    body: &Body,
+    mode: Mode,
+    s: f64,
+    energy: f64,
+) -> Result<SpinState, DynamicsError> {
     let x = 1.0 / (1.0 + (-s).exp());
     let one_minus_x = 1.0 / (1.0 + s.exp());
     let (m2e, gaps) = gaps_from_x(body, mode, x, one_minus_x);

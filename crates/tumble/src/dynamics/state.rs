@@ -1,6 +1,6 @@
 //! Spin states: construction, evaluation at any time, component periods.
 
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::TAU;
 
 use super::{Body, Convention, DynamicsError, Mode};
 use crate::elliptic::{Jacobi, ellipf_inc_mc};
@@ -33,7 +33,14 @@ struct PhiForm {
 }
 
 impl PhiForm {
-    fn new(jac: &Jacobi, rate: f64, c: f64, n: f64, taudot: f64, tau0: f64) -> Result<Self, DynamicsError> {
+    fn new(
+        jac: &Jacobi,
+        rate: f64,
+        c: f64,
+        n: f64,
+        taudot: f64,
+        tau0: f64,
+    ) -> Result<Self, DynamicsError> {
         let pi_complete = jac.complete_pi(-n)?;
         let pi_at_tau0 = jac.pi_am(-n, pi_complete, tau0);
         Ok(PhiForm {
@@ -112,16 +119,36 @@ impl Attitude {
         // Shepperd's choice of the largest pivot keeps the division well conditioned.
         let q = if trace > r[0][0].max(r[1][1]).max(r[2][2]) {
             let s = 2.0 * (1.0 + trace).sqrt();
-            [0.25 * s, (r[2][1] - r[1][2]) / s, (r[0][2] - r[2][0]) / s, (r[1][0] - r[0][1]) / s]
+            [
+                0.25 * s,
+                (r[2][1] - r[1][2]) / s,
+                (r[0][2] - r[2][0]) / s,
+                (r[1][0] - r[0][1]) / s,
+            ]
         } else if r[0][0] >= r[1][1] && r[0][0] >= r[2][2] {
             let s = 2.0 * (1.0 + r[0][0] - r[1][1] - r[2][2]).sqrt();
-            [(r[2][1] - r[1][2]) / s, 0.25 * s, (r[0][1] + r[1][0]) / s, (r[0][2] + r[2][0]) / s]
+            [
+                (r[2][1] - r[1][2]) / s,
+                0.25 * s,
+                (r[0][1] + r[1][0]) / s,
+                (r[0][2] + r[2][0]) / s,
+            ]
         } else if r[1][1] >= r[2][2] {
             let s = 2.0 * (1.0 + r[1][1] - r[0][0] - r[2][2]).sqrt();
-            [(r[0][2] - r[2][0]) / s, (r[0][1] + r[1][0]) / s, 0.25 * s, (r[1][2] + r[2][1]) / s]
+            [
+                (r[0][2] - r[2][0]) / s,
+                (r[0][1] + r[1][0]) / s,
+                0.25 * s,
+                (r[1][2] + r[2][1]) / s,
+            ]
         } else {
             let s = 2.0 * (1.0 + r[2][2] - r[0][0] - r[1][1]).sqrt();
-            [(r[1][0] - r[0][1]) / s, (r[0][2] + r[2][0]) / s, (r[1][2] + r[2][1]) / s, 0.25 * s]
+            [
+                (r[1][0] - r[0][1]) / s,
+                (r[0][2] + r[2][0]) / s,
+                (r[1][2] + r[2][1]) / s,
+                0.25 * s,
+            ]
         };
         let norm = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
         let sign = if q[0] < 0.0 { -1.0 } else { 1.0 };
@@ -202,7 +229,12 @@ pub(crate) fn classify(body: &Body, m2e: f64) -> Result<(Mode, Gaps), DynamicsEr
     let slack = M2E_RANGE_SLACK * i_s;
     if m2e < i_l - slack || m2e > i_s + slack {
         let excess = if m2e < i_l { i_l - m2e } else { m2e - i_s };
-        return Err(DynamicsError::ImpossibleState { m2e, i_l, i_s, excess });
+        return Err(DynamicsError::ImpossibleState {
+            m2e,
+            i_l,
+            i_s,
+            excess,
+        });
     }
     let m2e = m2e.clamp(i_l, i_s);
     let gaps = |mid: f64| Gaps {
@@ -284,14 +316,24 @@ impl SpinState {
         energy_km2_per_day2: f64,
         momentum_km2_per_day: f64,
     ) -> Result<SpinState, DynamicsError> {
-        let e = check_positive(energy_km2_per_day2, |value| DynamicsError::InvalidEnergy { value })?;
-        let m = check_positive(momentum_km2_per_day, |value| DynamicsError::InvalidMomentum { value })?;
+        let e = check_positive(energy_km2_per_day2, |value| DynamicsError::InvalidEnergy {
+            value,
+        })?;
+        let m = check_positive(momentum_km2_per_day, |value| {
+            DynamicsError::InvalidMomentum { value }
+        })?;
         SpinState::from_m2e(body, m * m / (2.0 * e), e)
     }
 
     /// From `M^2/(2E)` (km^2) and the energy `E/mu` (km^2/day^2).
-    pub fn from_m2e(body: &Body, m2e_km2: f64, energy_km2_per_day2: f64) -> Result<SpinState, DynamicsError> {
-        let e = check_positive(energy_km2_per_day2, |value| DynamicsError::InvalidEnergy { value })?;
+    pub fn from_m2e(
+        body: &Body,
+        m2e_km2: f64,
+        energy_km2_per_day2: f64,
+    ) -> Result<SpinState, DynamicsError> {
+        let e = check_positive(energy_km2_per_day2, |value| DynamicsError::InvalidEnergy {
+            value,
+        })?;
         let (mode, gaps) = classify(body, m2e_km2)?;
         let [i_l, _, i_s] = body.moments_km2();
         SpinState::build(body, mode, m2e_km2.clamp(i_l, i_s), gaps, e, 1.0, 0.0)
@@ -302,10 +344,15 @@ impl SpinState {
     /// The state is mapped onto the paper's branch or its mirror
     /// (`(W_l, W_i, W_s) -> (-W_l, W_i, -W_s)` in LAM, `(W_l, -W_i, -W_s)` in SAM) and a time offset,
     /// see [`SpinState::branch_sign`] and [`SpinState::time_offset_days`].
-    pub fn from_omega(body: &Body, omega_rad_per_day: [f64; 3]) -> Result<SpinState, DynamicsError> {
+    pub fn from_omega(
+        body: &Body,
+        omega_rad_per_day: [f64; 3],
+    ) -> Result<SpinState, DynamicsError> {
         let [w_l, w_i, w_s] = omega_rad_per_day;
         let bad = || DynamicsError::InvalidOmega { w_l, w_i, w_s };
-        if !omega_rad_per_day.iter().all(|w| w.is_finite()) || omega_rad_per_day.iter().all(|&w| w == 0.0) {
+        if !omega_rad_per_day.iter().all(|w| w.is_finite())
+            || omega_rad_per_day.iter().all(|&w| w == 0.0)
+        {
             return Err(bad());
         }
         let moments = body.moments_km2();
@@ -319,7 +366,12 @@ impl SpinState {
             return Err(bad());
         }
         // Gaps as weighted sums of squares: no cancellation between M^2/2E and a moment.
-        let gap_to = |i_ref: f64| -> f64 { (0..3).map(|k| moments[k] * (moments[k] - i_ref) * w2[k]).sum::<f64>() / two_e };
+        let gap_to = |i_ref: f64| -> f64 {
+            (0..3)
+                .map(|k| moments[k] * (moments[k] - i_ref) * w2[k])
+                .sum::<f64>()
+                / two_e
+        };
         let low = gap_to(i_l).max(0.0);
         let high = (-gap_to(i_s)).max(0.0);
         let mid_signed = -gap_to(i_i);
@@ -357,7 +409,11 @@ impl SpinState {
                 (s, safe_ratio(s * w_i, b), safe_ratio(w_l, a))
             }
         };
-        let amplitude = if sn_over == 0.0 && cn_over == 0.0 { 0.0 } else { sn_over.atan2(cn_over) };
+        let amplitude = if sn_over == 0.0 && cn_over == 0.0 {
+            0.0
+        } else {
+            sn_over.atan2(cn_over)
+        };
         let tau0 = ellipf_inc_mc(amplitude, probe.jac.mc())?;
         SpinState::build(body, mode, m2e, gaps, energy, sign, tau0)
     }
@@ -405,7 +461,9 @@ impl SpinState {
 
     /// The same state (mode, M^2/2E, branch, phase) with another energy.
     pub(crate) fn with_energy(&self, energy: f64) -> Result<SpinState, DynamicsError> {
-        SpinState::build(&self.body, self.mode, self.m2e, self.gaps, energy, self.sign, self.tau0)
+        SpinState::build(
+            &self.body, self.mode, self.m2e, self.gaps, energy, self.sign, self.tau0,
+        )
     }
 
     pub(crate) fn build(
@@ -457,7 +515,11 @@ impl SpinState {
             ),
         };
         // Carry the complementary parameter into the elliptic routines near the separatrix.
-        let jac = if mc < MC_SWITCH { Jacobi::from_mc(mc)? } else { Jacobi::new(k2)? };
+        let jac = if mc < MC_SWITCH {
+            Jacobi::from_mc(mc)?
+        } else {
+            Jacobi::new(k2)?
+        };
         let momentum = (two_e * m2e).sqrt();
         let phi_s = PhiForm::new(&jac, momentum / i_s, d_sl / i_l, n_s, taudot, tau0)?;
         let phi_l = PhiForm::new(&jac, momentum / i_l, -d_sl / i_s, n_l, taudot, tau0)?;
@@ -617,7 +679,9 @@ impl SpinState {
                     [n[2] * n[0] / rho, n[2] * n[1] / rho, -rho],
                     n,
                 ];
-                Attitude { matrix: rotate_z(phi, b) }
+                Attitude {
+                    matrix: rotate_z(phi, b),
+                }
             }
             // SAM: the L-convention is regular: R P = Rz(phi_L) B(n'), n' = (n_i, n_s, n_l).
             Mode::Sam => {
@@ -645,7 +709,10 @@ impl SpinState {
 
     /// Body angular velocities at many times, rad/day.
     pub fn omega_batch(&self, times_days: &[f64]) -> Vec<[f64; 3]> {
-        times_days.iter().map(|&t| self.omega_body_rad_per_day(t)).collect()
+        times_days
+            .iter()
+            .map(|&t| self.omega_body_rad_per_day(t))
+            .collect()
     }
 
     /// Euler angles of a convention at time t; phi is continuous in time.
@@ -684,11 +751,29 @@ impl SpinState {
         let n = normalize([i_l * w[0], i_i * w[1], i_s * w[2]]);
         // (x, y, z) body axes of the convention and its psi direction.
         let (form, wx, wy, wz, cos_theta, (sp, cp)) = match convention {
-            Convention::S => (&self.phi_s, w[0], w[1], w[2], n[2], self.psi_s_direction(tau, n)),
-            Convention::L => (&self.phi_l, w[1], w[2], w[0], n[0], self.psi_l_direction(tau, n)),
+            Convention::S => (
+                &self.phi_s,
+                w[0],
+                w[1],
+                w[2],
+                n[2],
+                self.psi_s_direction(tau, n),
+            ),
+            Convention::L => (
+                &self.phi_l,
+                w[1],
+                w[2],
+                w[0],
+                n[0],
+                self.psi_l_direction(tau, n),
+            ),
         };
         let r = sp.hypot(cp);
-        let (sin_psi, cos_psi) = if r > 0.0 { (sp / r, cp / r) } else { (0.0, 1.0) };
+        let (sin_psi, cos_psi) = if r > 0.0 {
+            (sp / r, cp / r)
+        } else {
+            (0.0, 1.0)
+        };
         let phi_dot = form.rate_at(sn);
         EulerRates {
             phi_dot_rad_per_day: phi_dot,
@@ -749,10 +834,4 @@ fn rotate_z(phi: f64, b: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
         [0, 1, 2].map(|k| s * b[0][k] + c * b[1][k]),
         b[2],
     ]
-}
-
-/// Wrap an angle to `(-pi, pi]`.
-pub fn wrap_angle_rad(angle_rad: f64) -> f64 {
-    let w = angle_rad - TAU * (angle_rad / TAU).round();
-    if w <= -PI { w + TAU } else { w }
 }

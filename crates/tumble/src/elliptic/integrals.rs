@@ -15,7 +15,7 @@ pub(crate) fn complete_e_mc(m: f64, mc: f64) -> f64 {
         return std::f64::consts::FRAC_PI_2;
     }
     if mc < E_ASYMPTOTIC_MC {
-        return 1.0 + 0.25 * mc * ((16.0 / mc).ln() - 1.0);
+        return 1.0 + 0.25 * mc * (16f64.ln() - mc.ln() - 1.0);
     }
     (mc / 3.0) * (rd(0.0, mc, 1.0) + rd(0.0, 1.0, mc))
 }
@@ -38,6 +38,11 @@ pub(crate) fn complete_pi_mc(n: f64, m: f64, mc: f64, k: f64) -> Result<f64, Ell
         let omn = 1.0 - n;
         let mmn = m - n;
         let one_minus_big_n = mc / omn;
+        if one_minus_big_n < 1e-300 {
+            // The first term is O(sqrt(mc/(1 - n))) relative to the second; dropping it avoids
+            // R_J at an underflowed p.
+            return finite_or_overflow("Pi(n | m)", (m / mmn) * k);
+        }
         let big_n = mmn / omn;
         let pi_big = k + (big_n / 3.0) * rj(0.0, mc, 1.0, one_minus_big_n);
         (-n / mmn) * one_minus_big_n * pi_big + (m / mmn) * k
@@ -120,7 +125,7 @@ pub fn ellipf_inc_mc(phi: f64, mc: f64) -> Result<f64, EllipticError> {
     let mut v = if s == 0.0 {
         s
     } else {
-        s * super::carlson::rf(c * c, d * d, 1.0)
+        s * super::carlson::rf_sq(c, d)
     };
     if j != 0.0 {
         v += 2.0 * j * ellipk_mc(mc)?;

@@ -1,6 +1,6 @@
 //! Jacobi elliptic functions for one fixed parameter m, by descending Landen transformations.
 
-use super::carlson::{rd, rf, rj};
+use super::carlson::{TINY_SQ, rd_sq, rf_sq, rj_sq};
 use super::dd::{Dd, FRAC_PI_2_DD, two_prod, two_sum};
 use super::{EllipticError, SnCnDn, check_m, check_mc, complete_e_mc, complete_pi_mc};
 
@@ -8,6 +8,10 @@ use super::{EllipticError, SnCnDn, check_m, check_mc, complete_e_mc, complete_pi
 /// on the way down from m near 1 (k'_{i+1} = 2 sqrt(k'_i)/(1 + k'_i)) and then squares m/16 once m
 /// is small, so even the smallest positive mc (4.9e-324) needs only 13 steps.
 const MAX_LEVELS: usize = 16;
+
+/// Largest quarter-period count handled by the double-double reduction (Dekker's product is exact
+/// for it, and q K is far from overflow).
+const MAX_QUARTERS: f64 = 1_125_899_906_842_624.0; // 2^50
 
 /// The descent stops once m_N <= this; the first-order small-m formulas (DLMF 22.10.1-3) then have
 /// a truncation error O(m_N^2) <= 2^-60, below the rounding error.
@@ -211,6 +215,9 @@ impl Jacobi {
     pub(crate) fn reduce(&self, u: f64) -> Reduced {
         // Quarter-period count q (nearest integer) and remainder u - qK in double-double.
         let q = (u * self.inv_quarter).round();
+        if !(q.abs() <= MAX_QUARTERS) {
+            return self.reduce_huge(u);
+        }
         let (p, e) = two_prod(q, self.quarter.hi);
         let (s, f) = two_sum(u, -p);
         let rem = Dd::new(s, f - e - q * self.quarter.lo);
@@ -239,6 +246,26 @@ impl Jacobi {
             cn: c,
             dn: d,
         }
+    }
+
+    /// |u| > 2^50 K (or non-finite u): the spacing of doubles there is comparable to K, so only a
+    /// finite, consistent answer is possible. Reduce by an exact fmod modulo 4K first.
+    #[cold]
+    fn reduce_huge(&self, u: f64) -> Reduced {
+        if !u.is_finite() {
+            return Reduced {
+                j: f64::NAN,
+                sn: f64::NAN,
+                cn: f64::NAN,
+                dn: f64::NAN,
+            };
+        }
+        let period = 4.0 * self.quarter.hi;
+        let r = u % period;
+        let mut red = self.reduce(r);
+        // u - r is an exact multiple of the (rounded) period: two half-periods 2K per period.
+        red.j += 2.0 * ((u - r) / period).round();
+        red
     }
 
     /// sn, cn, dn at the bottom parameter m_N <= 2^-30 (DLMF 22.10.1-22.10.3).
@@ -282,26 +309,24 @@ pub(crate) fn pi_from_scd(n: f64, m: f64, mc: f64, s: f64, c: f64, d: f64) -> f6
     if s == 0.0 {
         return s;
     }
-    let x = c * c;
-    let y = d * d;
     let s2 = s * s;
     if n > 0.0 {
         // 1 - n s^2 = (1 - n) + n c^2: both terms positive, no cancellation as n, s -> 1.
-        let p = (1.0 - n) + n * x;
-        s * rf(x, y, 1.0) + (n / 3.0) * s * s2 * rj(x, y, 1.0, p)
+        let p = (1.0 - n) + n * c * c;
+        s * rf_sq(c, d) + (n / 3.0) * s * s2 * rj_sq(c, d, p)
     } else if n == 0.0 {
-        s * rf(x, y, 1.0)
+        s * rf_sq(c, d)
     } else {
-        pi_negative_n(n, m, mc, s, x, y)
+        pi_negative_n(n, m, mc, s, c, d)
     }
 }
 
 /// Pi(n; phi | m) for n < 0, in the direct Carlson form (DLMF 19.25.14).
 #[inline]
-fn pi_negative_n(n: f64, _m: f64, _mc: f64, s: f64, x: f64, y: f64) -> f64 {
+fn pi_negative_n(n: f64, _m: f64, _mc: f64, s: f64, c: f64, d: f64) -> f64 {
     let s2 = s * s;
     let p = 1.0 - n * s2;
-    s * rf(x, y, 1.0) + (n / 3.0) * s * s2 * rj(x, y, 1.0, p)
+    s * rf_sq(c, d) + (n / 3.0) * s * s2 * rj_sq(c, d, p)
 }
 
 /// E(phi | m) for |phi| <= pi/2 given s, c >= 0, d, in the all-positive form
@@ -312,12 +337,15 @@ pub(crate) fn e_from_scd(m: f64, mc: f64, s: f64, c: f64, d: f64) -> f64 {
     if s == 0.0 {
         return s;
     }
-    let x = c * c;
-    let y = d * d;
     let mut val = m * s * c / d;
-    val += mc * s * rf(x, y, 1.0);
+    val += mc * s * rf_sq(c, d);
     if m != 0.0 {
-        val += (m * mc / 3.0) * s * s * s * rd(x, 1.0, y);
+        if c * c + d * d < TINY_SQ {
+            // (mc/3) R_D(c^2, 1, d^2) -> mc/(d (c + d)), ordered so nothing underflows.
+            val += m * s * s * s * ((mc / d) / (c + d));
+        } else {
+            val += (m * mc / 3.0) * s * s * s * rd_sq(c, d);
+        }
     }
     val
 }

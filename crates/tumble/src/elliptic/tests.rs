@@ -6,24 +6,63 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 #[test]
 fn parameter_errors() {
-    assert!(matches!(Jacobi::new(1.0), Err(EllipticError::ParameterOutOfRange { .. })));
-    assert!(matches!(Jacobi::new(-0.1), Err(EllipticError::ParameterOutOfRange { .. })));
-    assert!(matches!(Jacobi::new(f64::NAN), Err(EllipticError::NonFinite { .. })));
-    assert!(matches!(Jacobi::from_mc(0.0), Err(EllipticError::ComplementOutOfRange { .. })));
-    assert!(matches!(Jacobi::from_mc(1.5), Err(EllipticError::ComplementOutOfRange { .. })));
-    assert!(matches!(Jacobi::from_mc(-1e-300), Err(EllipticError::ComplementOutOfRange { .. })));
-    assert!(matches!(Jacobi::from_mc(f64::INFINITY), Err(EllipticError::NonFinite { .. })));
-    assert!(matches!(ellipk(1.0), Err(EllipticError::ParameterOutOfRange { .. })));
-    assert!(matches!(ellipe_mc(0.0), Err(EllipticError::ComplementOutOfRange { .. })));
-    assert!(matches!(sn_cn_dn(f64::NAN, 0.5), Err(EllipticError::NonFinite { what: "u", .. })));
-    assert!(matches!(sn_cn_dn_mc(1.0, f64::NAN), Err(EllipticError::NonFinite { .. })));
-    assert!(matches!(ellipf_inc_mc(f64::INFINITY, 0.5), Err(EllipticError::NonFinite { .. })));
+    assert!(matches!(
+        Jacobi::new(1.0),
+        Err(EllipticError::ParameterOutOfRange { .. })
+    ));
+    assert!(matches!(
+        Jacobi::new(-0.1),
+        Err(EllipticError::ParameterOutOfRange { .. })
+    ));
+    assert!(matches!(
+        Jacobi::new(f64::NAN),
+        Err(EllipticError::NonFinite { .. })
+    ));
+    assert!(matches!(
+        Jacobi::from_mc(0.0),
+        Err(EllipticError::ComplementOutOfRange { .. })
+    ));
+    assert!(matches!(
+        Jacobi::from_mc(1.5),
+        Err(EllipticError::ComplementOutOfRange { .. })
+    ));
+    assert!(matches!(
+        Jacobi::from_mc(-1e-300),
+        Err(EllipticError::ComplementOutOfRange { .. })
+    ));
+    assert!(matches!(
+        Jacobi::from_mc(f64::INFINITY),
+        Err(EllipticError::NonFinite { .. })
+    ));
+    assert!(matches!(
+        ellipk(1.0),
+        Err(EllipticError::ParameterOutOfRange { .. })
+    ));
+    assert!(matches!(
+        ellipe_mc(0.0),
+        Err(EllipticError::ComplementOutOfRange { .. })
+    ));
+    assert!(matches!(
+        sn_cn_dn(f64::NAN, 0.5),
+        Err(EllipticError::NonFinite { what: "u", .. })
+    ));
+    assert!(matches!(
+        sn_cn_dn_mc(1.0, f64::NAN),
+        Err(EllipticError::NonFinite { .. })
+    ));
+    assert!(matches!(
+        ellipf_inc_mc(f64::INFINITY, 0.5),
+        Err(EllipticError::NonFinite { .. })
+    ));
 }
 
 #[test]
 fn characteristic_errors() {
     for n in [1.0, 1.5, 1e300] {
-        assert!(matches!(ellippi(n, 0.5), Err(EllipticError::CharacteristicOutOfRange { .. })));
+        assert!(matches!(
+            ellippi(n, 0.5),
+            Err(EllipticError::CharacteristicOutOfRange { .. })
+        ));
         assert!(matches!(
             ellippi_inc_mc(n, 0.3, 0.5),
             Err(EllipticError::CharacteristicOutOfRange { .. })
@@ -31,8 +70,14 @@ fn characteristic_errors() {
         let j = Jacobi::new(0.5).unwrap();
         assert!(j.complete_pi(n).is_err());
     }
-    assert!(matches!(ellippi(f64::NAN, 0.5), Err(EllipticError::NonFinite { .. })));
-    assert!(matches!(ellippi_inc_mc(-1.0, f64::NAN, 0.5), Err(EllipticError::NonFinite { .. })));
+    assert!(matches!(
+        ellippi(f64::NAN, 0.5),
+        Err(EllipticError::NonFinite { .. })
+    ));
+    assert!(matches!(
+        ellippi_inc_mc(-1.0, f64::NAN, 0.5),
+        Err(EllipticError::NonFinite { .. })
+    ));
 }
 
 #[test]
@@ -57,10 +102,16 @@ fn tiny_mc_is_finite() {
         let j = Jacobi::from_mc(mc).unwrap();
         let k = j.quarter_period();
         let expect = (4.0 / mc.sqrt()).ln();
-        assert!(k.is_finite() && (k - expect).abs() < 1e-6 * expect, "mc={mc} K={k}");
+        assert!(
+            k.is_finite() && (k - expect).abs() < 1e-6 * expect,
+            "mc={mc} K={k}"
+        );
         for u in [0.0, 0.5, k, 3.0 * k + 0.25, -1e4] {
             let f = j.sn_cn_dn(u);
-            assert!(f.sn.is_finite() && f.cn.is_finite() && f.dn.is_finite(), "mc={mc} u={u}");
+            assert!(
+                f.sn.is_finite() && f.cn.is_finite() && f.dn.is_finite(),
+                "mc={mc} u={u}"
+            );
             assert!(j.am(u).is_finite() && j.e_am(u).is_finite());
             let p = j.complete_pi(-2.0).unwrap();
             assert!(j.pi_am(-2.0, p, u).is_finite());

@@ -282,12 +282,15 @@ pub fn default_dx(sys: &TorqueFree, w0: [f64; 3]) -> f64 {
     PI / 8.0 * sys.moments[0] / sys.momentum(w0)
 }
 
-/// Integrate from t = 0 to t_end with dense samples every dx.
+/// Integrate from t = 0 to t_end with dense samples every dx (the last one at or below t_end).
 pub fn integrate(sys: TorqueFree, y0: State, t_end: f64, dx: f64) -> Trajectory {
+    // ode_solvers 0.6.2 pushes the sample nearest x_end as soon as it is within 1e-9 of x_end,
+    // extrapolating the current step's interpolant far beyond it (an error of 1e-3 seen here).
+    // Ending half a spacing past the last wanted sample keeps that branch from ever firing.
     let mut s = solver(
         sys,
         0.0,
-        t_end,
+        t_end + 0.5 * dx,
         dx,
         y0,
         h_max_for(&sys, &y0),
@@ -295,10 +298,15 @@ pub fn integrate(sys: TorqueFree, y0: State, t_end: f64, dx: f64) -> Trajectory 
         OutputType::Dense,
     );
     s.integrate().expect("reference integration failed");
+    let keep = s
+        .x_out()
+        .iter()
+        .take_while(|&&t| t <= t_end + 1e-9 * dx)
+        .count();
     Trajectory {
         sys,
-        t: s.x_out().clone(),
-        y: s.y_out().clone(),
+        t: s.x_out()[..keep].to_vec(),
+        y: s.y_out()[..keep].to_vec(),
     }
 }
 

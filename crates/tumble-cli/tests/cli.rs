@@ -1,0 +1,203 @@
+//! The `tumble` binary: output formats, and errors that say what was wrong.
+
+use assert_cmd::Command;
+use serde_json::Value;
+
+fn tumble() -> Command {
+    Command::cargo_bin("tumble").expect("binary built")
+}
+
+fn spin_json(args: &[&str]) -> Value {
+    let out = tumble()
+        .arg("spin")
+        .args(args)
+        .arg("--json")
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("one JSON object")
+}
+
+fn spin_fails(args: &[&str]) -> String {
+    let out = tumble().arg("spin").args(args).output().unwrap();
+    assert!(!out.status.success(), "expected failure for {args:?}");
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+#[test]
+fn spin_json_from_l_periods() {
+    let v = spin_json(&[
+        "--semi-axes-km",
+        "6,5,3",
+        "--mode",
+        "lam",
+        "--p-phi-l-days",
+        "0.171",
+        "--p-psi-l-days",
+        "0.493",
+    ]);
+    assert_eq!(v["mode"], "LAM");
+    // Inertia per unit mass from semi-axes: (b^2 + c^2)/5 etc.
+    assert!((v["inertia"]["l"].as_f64().unwrap() - 6.8).abs() < 1e-12);
+    assert!((v["inertia"]["i"].as_f64().unwrap() - 9.0).abs() < 1e-12);
+    assert!((v["inertia"]["s"].as_f64().unwrap() - 12.2).abs() < 1e-12);
+    let p = &v["periods_days"];
+    for key in ["psi_l", "psi_s", "theta_l", "theta_s", "phi_l", "phi_s"] {
+        assert!(p[key].as_f64().unwrap() > 0.0, "{key}");
+    }
+    assert!((p["phi_l"].as_f64().unwrap() - 0.171).abs() < 1e-12);
+    assert!((p["psi_l"].as_f64().unwrap() - 0.493).abs() < 1e-12);
+    assert_eq!(p["psi_l"], p["psi_s"]);
+    // M^2/2E = m2e, from the printed E and M.
+    let (e, m) = (
+        v["energy"].as_f64().unwrap(),
+        v["momentum"].as_f64().unwrap(),
+    );
+    assert!((m * m / (2.0 * e) - v["m2e"].as_f64().unwrap()).abs() < 1e-9);
+    assert!(v["k2"].as_f64().unwrap() > 0.0 && v["k2"].as_f64().unwrap() < 1.0);
+    assert_eq!(v["other_mode_admissible"], true);
+}
+
+#[test]
+fn spin_both_modes_and_s_periods() {
+    let v = spin_json(&[
+        "--semi-axes-km",
+        "6,5,3",
+        "--mode",
+        "sam",
+        "--p-phi-s-days",
+        "0.2",
+        "--p-psi-days",
+        "0.7",
+        "--both",
+    ]);
+    assert_eq!(v["mode"], "SAM");
+    assert!((v["periods_days"]["phi_s"].as_f64().unwrap() - 0.2).abs() < 1e-12);
+    assert_eq!(v["other_mode"]["mode"], "LAM");
+}
+
+#[test]
+fn spin_from_omega_any_sign() {
+    let v = spin_json(&[
+        "--semi-axes-km",
+        "6,5,3",
+        "--omega-rad-per-day",
+        "-30,12,-5",
+    ]);
+    assert_eq!(v["mode"], "LAM");
+    assert_eq!(v["branch_sign"], -1.0);
+    let v = spin_json(&[
+        "--moments-km2",
+        "12.2,6.8,9.0",
+        "--omega-rad-per-day",
+        "3,12,-40",
+    ]);
+    assert_eq!(v["mode"], "SAM");
+}
+
+#[test]
+fn table_output_has_units() {
+    let out = tumble()
+        .args([
+            "spin",
+            "--semi-axes-km",
+            "6,5,3",
+            "--energy-km2-per-day2",
+            "8502.8",
+            "--momentum-km2-per-day",
+            "368.8",
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("km^2/day^2") && text.contains("P_phi") && text.contains("S-convention [d]"),
+        "{text}"
+    );
+}
+
+#[test]
+fn table1_runs() {
+    let out = tumble().args(["table1", "--json"]).output().unwrap();
+    assert!(out.status.success());
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v.as_array().unwrap().len(), 4);
+}
+
+#[test]
+fn impossible_periods_name_the_bound() {
+    let err = spin_fails(&[
+        "--semi-axes-km",
+        "6,5,3",
+        "--mode",
+        "lam",
+        "--p-phi-l-days",
+        "0.3",
+        "--p-psi-l-days",
+        "0.4",
+    ]);
+    assert!(
+        err.contains("A57") && err.contains("below the minimum") && err.contains(" by "),
+        "{err}"
+    );
+}
+
+#[test]
+fn bad_input_is_reported() {
+    let err = spin_fails(&["--semi-axes-km", "6,-5,3", "--omega-rad-per-day", "1,2,3"]);
+    assert!(
+        err.contains("semi-axis 1") && err.contains("--semi-axes-km"),
+        "{err}"
+    );
+    let err = spin_fails(&["--semi-axes-km", "6,5", "--omega-rad-per-day", "1,2,3"]);
+    assert!(err.contains("three comma-separated numbers"), "{err}");
+    let err = spin_fails(&[
+        "--semi-axes-km",
+        "6,5,3",
+        "--mode",
+        "lambda",
+        "--p-phi-l-days",
+        "0.2",
+        "--p-psi-l-days",
+        "0.6",
+    ]);
+    assert!(err.contains("unknown rotation mode"), "{err}");
+    let err = spin_fails(&[
+        "--semi-axes-km",
+        "6,5,3",
+        "--p-phi-l-days",
+        "0.2",
+        "--p-psi-l-days",
+        "0.6",
+    ]);
+    assert!(err.contains("--mode"), "{err}");
+    let err = spin_fails(&[
+        "--semi-axes-km",
+        "6,5,3",
+        "--mode",
+        "lam",
+        "--p-phi-l-days",
+        "nan",
+        "--p-psi-l-days",
+        "0.6",
+    ]);
+    assert!(err.contains("P_phi_L"), "{err}");
+    let err = spin_fails(&["--semi-axes-km", "6,5,3"]);
+    assert!(err.contains("exactly one state"), "{err}");
+    let err = spin_fails(&[
+        "--semi-axes-km",
+        "6,5,3",
+        "--energy-km2-per-day2",
+        "1",
+        "--momentum-km2-per-day",
+        "100",
+    ]);
+    assert!(err.contains("outside [I_l, I_s]"), "{err}");
+    let err = spin_fails(&["--moments-km2", "1,1,3", "--omega-rad-per-day", "1,2,3"]);
+    assert!(err.contains("triangle inequality"), "{err}");
+}
