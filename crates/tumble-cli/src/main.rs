@@ -216,7 +216,12 @@ fn state_json(state: &SpinState) -> Value {
 fn run_spin(args: &SpinArgs) -> Result<()> {
     let body = body_from(args)?;
     let (state, sols) = state_from(args, &body)?;
-    let other = sols.as_ref().map(|s| s.get(state.mode().other()));
+    // Whatever form the state came in, say whether its periods are also met in the other mode.
+    let sols = sols.unwrap_or_else(|| {
+        let p = state.periods();
+        solve_periods_l(&body, p.phi_l_days, p.psi_days)
+    });
+    let other = Some(sols.get(state.mode().other()));
     if args.json {
         let mut v = state_json(&state);
         if let Some(other) = other {

@@ -11,7 +11,7 @@
 //! - `inverse_problem/from_periods_l+periods`: solving case 1 from its periods, plus `periods()`.
 //!
 //! Before timing, the max attitude error of each integrator against the closed form is printed
-//! (max element of R difference ~ rad), to show they run at the same ~1e-8 accuracy.
+//! (max element of R difference ~ rad), to show that both meet the 1e-8 target.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -26,10 +26,11 @@ mod ode;
 const N_SAMPLES: usize = 8640;
 const CADENCE_DAYS: f64 = 5.0 / 1440.0;
 
-/// RK4 substeps per 5-minute sample, i.e. h = 300 s / RK4_SUBSTEPS. Determined once by halving
-/// the step until the max attitude error over 30 days vs the closed form fell below 1e-8:
-/// see the comment block at `rk4_samples` for the measured errors.
-const RK4_SUBSTEPS: usize = 64;
+/// RK4 substeps per 5-minute sample, i.e. h = 300 s / 32 = 9.375 s: the largest power-of-two step
+/// whose max attitude error over the 30 days stays below 1e-8. Determined once (case 1, max element
+/// of R_rk4 - R_closed_form): h = 75 s 3.3e-5, 37.5 s 2.0e-6, 18.75 s 1.3e-7, 9.375 s 7.9e-9,
+/// 4.69 s 5.2e-10 (clean 4th order, x16 per halving). Dop853 at 1e-12: 6.4e-10.
+const RK4_SUBSTEPS: usize = 32;
 
 fn case1_body() -> Body {
     Body::from_semi_axes_km([6.0, 5.0, 3.0]).expect("body")
@@ -54,11 +55,7 @@ fn initial(state: &SpinState) -> (ode::TorqueFree, ode::State) {
     (sys, y0)
 }
 
-/// Fixed-step classical RK4, one sample every RK4_SUBSTEPS steps.
-///
-/// Measured max |R_rk4 - R_exact| over 30 days (case 1), by substeps per 5 min:
-/// see the determination printed by `accuracy_report`; RK4_SUBSTEPS is the smallest power of two
-/// that stays below 1e-8.
+/// Fixed-step classical RK4, one sample every `substeps` steps.
 fn rk4_samples(sys: &ode::TorqueFree, y0: ode::State, substeps: usize) -> Vec<ode::Mat3> {
     let h = CADENCE_DAYS / substeps as f64;
     let mut y = y0;

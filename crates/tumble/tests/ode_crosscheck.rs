@@ -143,7 +143,7 @@ impl Errors {
     fn failures(&self) -> Vec<String> {
         self.entries
             .iter()
-            .filter(|(_, w, _)| !(w.ratio <= 1.0))
+            .filter(|(_, w, _)| w.ratio.is_nan() || w.ratio > 1.0)
             .map(|(name, w, label)| {
                 format!(
                     "{label}: {name} at t = {:.9} d: expected {:.15e}, got {:.15e}, err {:.3e} > tol {:.3e}",
@@ -179,7 +179,10 @@ const SHAPES: [(&str, [f64; 3]); 5] = [
     ("6x2.1x2 near-prolate", [6.0, 2.1, 2.0]),
 ];
 
-const X_GRID: [f64; 6] = [1e-3, 1e-4, 0.999, 0.9999, 0.99999, 1e-6];
+/// x of the full grid: the brief's 0.02..0.98 plus 0.001 and 0.999. Closer to the separatrix
+/// (x = 0.99999) the reference itself is not converged: the passage near the unstable
+/// intermediate axis amplifies its error, and runs at tol 1e-12 and 1e-14 differ by ~2e-7 rad.
+const X_GRID: [f64; 9] = [0.001, 0.02, 0.1, 0.25, 0.5, 0.75, 0.9, 0.98, 0.999];
 
 /// Angular scale of the test states: M = m2e * OMEGA_SCALE (a ~6 h rotation).
 const OMEGA_SCALE: f64 = 2.0 * PI / 0.25;
@@ -653,9 +656,9 @@ fn ode_crosscheck_from_omega() {
     finish("from_omega (random W)", &e);
 }
 
-/// Five shapes x both modes x X_GRID, plus 5 random from_omega states per shape.
+/// Case 1, five shapes x both modes x X_GRID, plus 5 random from_omega states per shape.
 #[test]
-#[ignore = "full grid, ~1 min; CI runs it with --ignored"]
+#[ignore = "full grid (91 states + 25 random); CI runs it with --ignored"]
 fn ode_crosscheck_full_grid() {
     let mut cases = Vec::new();
     for &(name, axes) in &SHAPES {
@@ -810,8 +813,7 @@ fn reference_euler_extraction_and_rates() {
     let h = 1e-4;
     for conv in [Conv::S, Conv::L] {
         let rates = traj.rates(conv);
-        for k in 0..traj.t.len() {
-            let t = traj.t[k];
+        for (k, (&t, rate)) in traj.t.iter().zip(&rates).enumerate() {
             let at = |dt: f64| {
                 ode::euler_from_matrix(
                     &ode::matrix_of(&ode::propagate(sys, t, &traj.y[k], t + dt)),
@@ -821,11 +823,11 @@ fn reference_euler_extraction_and_rates() {
             let (ap, am) = (at(h), at(-h));
             for j in 0..3 {
                 let fd = ode::wrap_pi(ap[j] - am[j]) / (2.0 * h);
-                let err = (fd - rates[k][j]).abs() / (1.0 + rates[k][j].abs());
+                let err = (fd - rate[j]).abs() / (1.0 + rate[j].abs());
                 assert!(
                     err < 1e-5,
                     "{conv:?} rate {j} at t = {t}: fd {fd} vs {}",
-                    rates[k][j]
+                    rate[j]
                 );
             }
         }

@@ -61,7 +61,7 @@ fn state_at_logit(
     let x = 1.0 / (1.0 + (-s).exp());
     let one_minus_x = 1.0 / (1.0 + s.exp());
     let (m2e, gaps) = gaps_from_x(body, mode, x, one_minus_x);
-    SpinState::build(body, mode, m2e, gaps, energy, 1.0, 0.0)
+    SpinState::build_core(body, mode, m2e, gaps, energy, 1.0, 0.0)
 }
 
 fn ratio_of(state: &SpinState, convention: Convention) -> f64 {

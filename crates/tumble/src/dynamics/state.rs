@@ -16,7 +16,7 @@ pub(crate) struct Gaps {
 }
 
 /// One convention's closed form of phi: `phidot = rate (1 + c/(1 + n sn^2 tau))`.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 struct PhiForm {
     /// `M/Ia`, rad/day.
     rate: f64,
@@ -30,6 +30,8 @@ struct PhiForm {
     pi_complete: f64,
     /// `Pi(-n; am tau0 | m)`, the value at t = 0.
     pi_at_tau0: f64,
+    /// Fast path for `Pi(-n; am tau | m)`, when its Fourier series converges quickly.
+    series: Option<PiSeries>,
 }
 
 impl PhiForm {
@@ -50,13 +52,23 @@ impl PhiForm {
             n,
             pi_complete,
             pi_at_tau0,
+            series: None,
         })
+    }
+
+    /// `Pi(-n; am tau | m)`, by the series when there is one, else by Carlson's R_J.
+    #[inline]
+    fn pi_at(&self, jac: &Jacobi, tau: f64) -> f64 {
+        match &self.series {
+            Some(series) => series.eval(tau),
+            None => jac.pi_am(-self.n, self.pi_complete, tau),
+        }
     }
 
     /// `phi(t) - phi(0)`.
     #[inline]
     fn advance(&self, jac: &Jacobi, t_days: f64, tau: f64) -> f64 {
-        let pi = jac.pi_am(-self.n, self.pi_complete, tau);
+        let pi = self.pi_at(jac, tau);
         self.rate * (t_days + self.c_over_taudot * (pi - self.pi_at_tau0))
     }
 
@@ -67,6 +79,97 @@ impl PhiForm {
 
     fn mean_rate(&self, quarter_period: f64) -> f64 {
         self.rate * (1.0 + self.c * self.pi_complete / quarter_period)
+    }
+}
+
+/// `Pi(-n; am tau | m) = (Pi(-n|m)/K) tau + sum_{j=1}^{J} b_j sin(j pi tau / K)`.
+///
+/// The integrand `h(tau) = 1/(1 + n sn^2 tau)` is even, 2K-periodic and analytic in a strip about the
+/// real axis, so its cosine coefficients `a_j` decay geometrically; integrating term by term gives
+/// `b_j = a_j K/(j pi)`. The `a_j` come from a discrete cosine transform of h at N equispaced points
+/// (aliasing error below the last retained coefficient, which the construction checks); the secular
+/// slope is the exact `Pi(-n|m)/K`. The series is tested against the Carlson route in
+/// `tests/dynamics_fast_path.rs`.
+#[derive(Debug, Clone)]
+struct PiSeries {
+    slope: f64,
+    two_k: f64,
+    omega: f64,
+    coef: Vec<f64>,
+}
+
+impl PiSeries {
+    /// Largest number of samples tried; beyond it (long periods near the separatrix, or very
+    /// peaked integrands of extreme shapes) the exact route is as fast.
+    const MAX_SAMPLES: usize = 512;
+    /// The DFT's own rounding leaves a noise floor of a few eps on every `a_j` (h has scale 1), so
+    /// the series has converged when its last quarter is at that floor; coefficients below it are
+    /// noise and are dropped (their sum, times K/(j pi), is far below an ulp of phi).
+    const TRUNCATION: f64 = 4.0 * f64::EPSILON;
+
+    fn build(jac: &Jacobi, n: f64, pi_complete: f64) -> Option<PiSeries> {
+        let k = jac.quarter_period();
+        let mut samples = 32;
+        while samples <= Self::MAX_SAMPLES {
+            let h: Vec<f64> = (0..samples)
+                .map(|i| {
+                    let sn = jac.sn_cn_dn(2.0 * k * i as f64 / samples as f64).sn;
+                    1.0 / (1.0 + n * sn * sn)
+                })
+                .collect();
+            let cos_table: Vec<f64> = (0..samples)
+                .map(|i| (std::f64::consts::TAU * i as f64 / samples as f64).cos())
+                .collect();
+            let half = samples / 2;
+            let a: Vec<f64> = (1..half)
+                .map(|j| {
+                    let sum: f64 = h
+                        .iter()
+                        .enumerate()
+                        .map(|(i, v)| v * cos_table[(i * j) % samples])
+                        .sum();
+                    2.0 * sum / samples as f64
+                })
+                .collect();
+            // h lies in (1/(1+n), 1], so its scale is 1.
+            let tail = a[(3 * half) / 4..]
+                .iter()
+                .fold(0.0f64, |acc, v| acc.max(v.abs()));
+            if tail < Self::TRUNCATION {
+                let last = a
+                    .iter()
+                    .rposition(|v| v.abs() >= Self::TRUNCATION)
+                    .map_or(0, |p| p + 1);
+                let coef = a[..last]
+                    .iter()
+                    .enumerate()
+                    .map(|(j, aj)| aj * k / ((j + 1) as f64 * std::f64::consts::PI))
+                    .collect();
+                return Some(PiSeries {
+                    slope: pi_complete / k,
+                    two_k: 2.0 * k,
+                    omega: std::f64::consts::PI / k,
+                    coef,
+                });
+            }
+            samples *= 2;
+        }
+        None
+    }
+
+    #[inline]
+    fn eval(&self, tau: f64) -> f64 {
+        let r = tau - self.two_k * (tau / self.two_k).round();
+        let (s, c) = (self.omega * r).sin_cos();
+        // Clenshaw's recurrence for sum b_j sin(j theta).
+        let two_c = 2.0 * c;
+        let (mut y1, mut y2) = (0.0, 0.0);
+        for &b in self.coef.iter().rev() {
+            let y0 = b + two_c * y1 - y2;
+            y2 = y1;
+            y1 = y0;
+        }
+        self.slope * tau + y1 * s
     }
 }
 
@@ -395,7 +498,7 @@ impl SpinState {
         let energy = 0.5 * two_e;
         let m2e = m2e.clamp(i_l, i_s);
         // Provisional state on the paper's branch, to get the amplitudes A, B, C.
-        let probe = SpinState::build(body, mode, m2e, gaps, energy, 1.0, 0.0)?;
+        let probe = SpinState::build_core(body, mode, m2e, gaps, energy, 1.0, 0.0)?;
         let [a, b, c] = probe.amp;
         let (sign, sn_over, cn_over) = match mode {
             // LAM: W_l = s A dn (dn > 0), W_i = B sn, W_s = s C cn.
@@ -466,7 +569,43 @@ impl SpinState {
         )
     }
 
+    /// A copy that evaluates phi by Carlson's R_J at every call (the exact reference route),
+    /// without the Fourier fast path.
+    pub fn exact_reference(&self) -> SpinState {
+        let mut st = self.clone();
+        for form in [&mut st.phi_s, &mut st.phi_l] {
+            form.series = None;
+            form.pi_at_tau0 = form.pi_at(&self.jac, self.tau0);
+        }
+        st
+    }
+
+    /// True when phi is evaluated by the Fourier fast path (in either convention).
+    pub fn uses_fast_path(&self) -> bool {
+        self.phi_s.series.is_some() || self.phi_l.series.is_some()
+    }
+
+    /// A full state, with the fast path for phi where it converges.
     pub(crate) fn build(
+        body: &Body,
+        mode: Mode,
+        m2e: f64,
+        gaps: Gaps,
+        energy: f64,
+        sign: f64,
+        tau0: f64,
+    ) -> Result<SpinState, DynamicsError> {
+        let mut st = SpinState::build_core(body, mode, m2e, gaps, energy, sign, tau0)?;
+        for form in [&mut st.phi_s, &mut st.phi_l] {
+            form.series = PiSeries::build(&st.jac, form.n, form.pi_complete);
+            // The offset at t = 0 from the same route as every later value.
+            form.pi_at_tau0 = form.pi_at(&st.jac, tau0);
+        }
+        Ok(st)
+    }
+
+    /// A state without the fast path (cheaper to build; used inside the inverse problem's search).
+    pub(crate) fn build_core(
         body: &Body,
         mode: Mode,
         m2e: f64,

@@ -8,6 +8,10 @@ use super::{EllipticError, SnCnDn, check_m, check_mc, complete_e_mc, complete_pi
 /// on the way down from m near 1 (k'_{i+1} = 2 sqrt(k'_i)/(1 + k'_i)) and then squares m/16 once m
 /// is small, so even the smallest positive mc (4.9e-324) needs only 13 steps.
 const MAX_LEVELS: usize = 16;
+/// Landen levels with k_i below this carry delta = 1 - dn instead of dn (see `ascend`).
+/// Chosen by measurement against the tables: 0.1..0.5 all give max errors within 10-15 % of
+/// each other, larger values let the cancellation in 1 - delta in.
+const DELTA_K: f64 = 0.3;
 
 /// Largest quarter-period count handled by the double-double reduction (Dekker's product is exact
 /// for it, and q K is far from overflow).
@@ -47,12 +51,16 @@ pub struct Jacobi {
     levels: usize,
     /// k_i for i = 1..=N (index i-1).
     k: [f64; MAX_LEVELS],
+    /// 1 + k_i rounded.
+    opk: [f64; MAX_LEVELS],
     /// 1 - k_i, computed as 2 k'_{i-1}/(1 + k'_{i-1}) without cancellation.
     omk: [f64; MAX_LEVELS],
     /// Parameter m_N at the bottom of the descent.
     m_bottom: f64,
     /// Complementary modulus k'_N at the bottom.
     kc_bottom: f64,
+    /// 1 - k'_N = m_N/(1 + k'_N).
+    omkc_bottom: f64,
     /// K(m_N) in double-double.
     k_bottom: Dd,
     /// 1 / prod(1 + k_i): maps u to the bottom argument.
@@ -95,26 +103,32 @@ impl Jacobi {
         let one = Dd::from_f64(1.0);
         let mut k = [0.0; MAX_LEVELS];
         let mut omk = [0.0; MAX_LEVELS];
+        let mut opk = [0.0; MAX_LEVELS];
         let mut scale = one;
         let mut mi = m_dd;
         let mut kci = mc_dd.sqrt();
         let mut levels = 0;
         while mi.hi > BOTTOM_M && levels < MAX_LEVELS {
-            let opk = one.add(kci);
+            let opkc = one.add(kci);
             // k_{i+1} = (1 - k'_i)/(1 + k'_i) = m_i/(1 + k'_i)^2: no cancellation for small m_i.
-            let knext = mi.div(opk.mul(opk));
-            let omk_next = kci.mul_f64(2.0).div(opk);
-            let kc_next = kci.sqrt().mul_f64(2.0).div(opk);
+            let knext = mi.div(opkc.mul(opkc));
+            let omk_next = kci.mul_f64(2.0).div(opkc);
+            let kc_next = kci.sqrt().mul_f64(2.0).div(opkc);
             k[levels] = knext.to_f64();
             omk[levels] = omk_next.to_f64();
+            opk[levels] = one.add(knext).to_f64();
             scale = scale.mul(one.add(knext));
             mi = knext.mul(knext);
             kci = kc_next;
             levels += 1;
         }
         let mb = mi.to_f64();
-        // K(m_N) = (pi/2)(1 + m/4 + 9 m^2/64 + ...); the m^3 term is below 2^-90.
-        let series = one.add(Dd::from_f64(mb * 0.25 + mb * mb * (9.0 / 64.0)));
+        // K(m_N) = (pi/2)(1 + m/4 + 9 m^2/64 + 25 m^3/256 + ...), the m^4 term is below 2^-120.
+        // The linear term must use m_N in double-double: m_N/4 rounded to a double would be
+        // off by ~2^-86 relative, which the reduction near a zero of sn or cn would expose.
+        let series = one
+            .add(mi.mul_f64(0.25))
+            .add(Dd::from_f64(mb * mb * (9.0 / 64.0 + mb * (25.0 / 256.0))));
         let k_bottom = FRAC_PI_2_DD.mul(series);
         let quarter = k_bottom.mul(scale);
         let mc = mc_dd.to_f64();
@@ -123,9 +137,11 @@ impl Jacobi {
             mc,
             levels,
             k,
+            opk,
             omk,
             m_bottom: mb,
             kc_bottom: kci.to_f64(),
+            omkc_bottom: mb / (1.0 + kci.hi),
             k_bottom,
             inv_scale: one.div(scale),
             quarter,
@@ -222,24 +238,28 @@ impl Jacobi {
         let (s, f) = two_sum(u, -p);
         let rem = Dd::new(s, f - e - q * self.quarter.lo);
         // Bottom argument t = (u - qK) / prod(1 + k_i), |t| <~ K_N/2 ~ pi/4.
-        let t = rem.mul(self.inv_scale).to_f64();
-        let (sn, cn, dn) = self.bottom(t);
+        // Keep t in double-double: its rounding alone would cost |t f'/f| ~ K/2 ulp as m -> 1.
+        let t_dd = rem.mul(self.inv_scale);
+        let t = t_dd.hi;
+        let (sn, cn, delta) = self.bottom(t, t_dd.lo);
         // Whether q is odd, and which way to round it to an even number of quarters 2j.
         let half = q * 0.5;
         let q_odd = half.fract() != 0.0;
-        let (j, s0, c0, d0) = if !q_odd {
-            (half, sn, cn, dn)
+        let (j, s0, c0, delta0) = if !q_odd {
+            (half, sn, cn, delta)
         } else {
-            // r = K + tP (t <= 0) or -K + tP (t > 0); shift formulas for +K and -K.
+            // r = K + tP (t <= 0) or -K + tP (t > 0); shift by +-K at the bottom:
+            // sn -> +-cn/dn, cn -> -+k' sn/dn, dn -> k'/dn, so 1 - dn -> ((1 - k') - delta)/dn.
             let kc = self.kc_bottom;
-            let inv_d = 1.0 / dn;
+            let inv_d = 1.0 / (1.0 - delta);
+            let delta_shift = (self.omkc_bottom - delta) * inv_d;
             if t <= 0.0 {
-                (half - 0.5, cn * inv_d, -kc * sn * inv_d, kc * inv_d)
+                (half - 0.5, cn * inv_d, -kc * sn * inv_d, delta_shift)
             } else {
-                (half + 0.5, -cn * inv_d, kc * sn * inv_d, kc * inv_d)
+                (half + 0.5, -cn * inv_d, kc * sn * inv_d, delta_shift)
             }
         };
-        let (s, c, d) = self.ascend(s0, c0, d0);
+        let (s, c, d) = self.ascend(s0, c0, delta0);
         Reduced {
             j,
             sn: s,
@@ -268,25 +288,45 @@ impl Jacobi {
         red
     }
 
-    /// sn, cn, dn at the bottom parameter m_N <= 2^-30 (DLMF 22.10.1-22.10.3).
+    /// sn, cn and 1 - dn at the bottom parameter m_N <= 2^-30 (DLMF 22.10.1-22.10.3), for the
+    /// argument t + t_lo.
     #[inline(always)]
-    fn bottom(&self, t: f64) -> (f64, f64, f64) {
-        let (s, c) = t.sin_cos();
+    fn bottom(&self, t: f64, t_lo: f64) -> (f64, f64, f64) {
+        let (s0, c0) = t.sin_cos();
+        // First-order correction for the low part of t.
+        let s = s0 + t_lo * c0;
+        let c = c0 - t_lo * s0;
         let mq = 0.25 * self.m_bottom;
         let w = mq * (t - s * c);
-        (s - w * c, c + w * s, 1.0 - 2.0 * mq * s * s)
+        (s - w * c, c + w * s, 2.0 * mq * s * s)
     }
 
-    /// Climb the Landen ladder from level N to level 0 (DLMF 22.7.2-22.7.3, with
-    /// 1 - k sn^2 written as (1 - k) + k cn^2 so dn keeps relative accuracy near its minimum).
+    /// Climb the Landen ladder from level N to level 0 (DLMF 22.7.2-22.7.3) starting from sn, cn
+    /// and delta = 1 - dn at the bottom; returns sn, cn, dn at level 0.
     #[inline(always)]
-    fn ascend(&self, mut s: f64, mut c: f64, mut d: f64) -> (f64, f64, f64) {
+    fn ascend(&self, mut s: f64, mut c: f64, mut delta: f64) -> (f64, f64, f64) {
         let mut i = self.levels;
+        // Lower levels (small k): dn is within k of 1, so carry delta = 1 - dn, which has full
+        // relative accuracy; 1 - dn_i = 2 k s^2/(1 + k s^2) on the exact trajectory. Storing dn
+        // itself there injects an off-trajectory error of eps/2 per level that the upper (k ~ 1)
+        // levels amplify about twofold each; this roughly halves the worst cn, dn errors as m -> 1.
+        while i > 0 && self.k[i - 1] < DELTA_K {
+            i -= 1;
+            let k = self.k[i];
+            let inv = 1.0 / (1.0 + k * s * s);
+            let s_new = self.opk[i] * s * inv;
+            c = (c - c * delta) * inv;
+            delta = 2.0 * k * s * s * inv;
+            s = s_new;
+        }
+        let mut d = 1.0 - delta;
+        // Upper levels: 1 - k sn^2 is written as (1 - k) + k cn^2 so dn keeps relative accuracy
+        // near its minimum sqrt(mc).
         while i > 0 {
             i -= 1;
             let k = self.k[i];
             let inv = 1.0 / (1.0 + k * s * s);
-            let s_new = (1.0 + k) * s * inv;
+            let s_new = self.opk[i] * s * inv;
             let c_new = c * d * inv;
             let d_new = (self.omk[i] + k * c * c) * inv;
             s = s_new;

@@ -232,6 +232,7 @@ pub struct Trajectory {
     pub y: Vec<State>,
 }
 
+#[allow(clippy::too_many_arguments)] // a thin wrapper over Dop853::from_param
 fn solver(
     sys: TorqueFree,
     t0: f64,
