@@ -536,3 +536,117 @@ fn wrap(a: f64) -> f64 {
     let w = a.rem_euclid(TAU);
     if w > PI { w - TAU } else { w }
 }
+
+/// The quaternion describes the same rotation as the matrix (rebuilt from it by the standard
+/// formula), is unit, and has w >= 0; body_to_inertial maps the angular momentum onto +Z.
+#[test]
+fn quaternion_and_frame() {
+    let body = Body::from_semi_axes_km([6.0, 5.0, 3.0]).unwrap();
+    for mode in [Mode::Lam, Mode::Sam] {
+        let st = state_at_x(&body, mode, 0.6);
+        let [i_l, i_i, i_s] = body.moments_km2();
+        for k in 0..200 {
+            let t = 0.0371 * k as f64;
+            let att = st.attitude(t);
+            let [w, x, y, z] = att.quaternion();
+            assert!(w >= 0.0);
+            assert!((w * w + x * x + y * y + z * z - 1.0).abs() < 1e-15);
+            let q = [
+                [
+                    1.0 - 2.0 * (y * y + z * z),
+                    2.0 * (x * y - w * z),
+                    2.0 * (x * z + w * y),
+                ],
+                [
+                    2.0 * (x * y + w * z),
+                    1.0 - 2.0 * (x * x + z * z),
+                    2.0 * (y * z - w * x),
+                ],
+                [
+                    2.0 * (x * z - w * y),
+                    2.0 * (y * z + w * x),
+                    1.0 - 2.0 * (x * x + y * y),
+                ],
+            ];
+            for r in 0..3 {
+                for c in 0..3 {
+                    assert!((q[r][c] - att.matrix[r][c]).abs() < 1e-14);
+                }
+            }
+            let om = st.omega_body_rad_per_day(t);
+            let m_in = att.body_to_inertial([i_l * om[0], i_i * om[1], i_s * om[2]]);
+            let m = st.momentum_km2_per_day();
+            assert!(m_in[0].abs() < 1e-12 * m && m_in[1].abs() < 1e-12 * m);
+            assert!((m_in[2] - m).abs() < 1e-12 * m);
+        }
+    }
+}
+
+/// The closed-form rates are the time derivatives of the closed-form angles (fourth-order central
+/// differences with step h: error ~ h^4 f^(5)/30, below 1e-7 of the rate for h = 2e-4 P_psi even
+/// for the peaked phidot of x = 0.9; rounding adds ~eps phi/h, ~1e-9 of the rate).
+#[test]
+fn rates_are_derivatives_of_angles() {
+    for axes in [[6.0, 5.0, 3.0], [6.0, 3.5, 3.0]] {
+        let body = Body::from_semi_axes_km(axes).unwrap();
+        for mode in [Mode::Lam, Mode::Sam] {
+            for x in [0.1, 0.5, 0.9] {
+                let st = state_at_x(&body, mode, x);
+                let h = 2e-4 * st.periods().psi_days;
+                for conv in [Convention::L, Convention::S] {
+                    for k in 0..40 {
+                        let t = 0.0537 * k as f64;
+                        let ang = |dt: f64| st.euler_angles(t + dt, conv);
+                        let unwrap = |a: f64, b: f64| b + wrap(a - b);
+                        let a0 = ang(0.0);
+                        let d = |f: &dyn Fn(EulerAnglesLite) -> f64| {
+                            let v = |s: f64| f(ang(s * h).into());
+                            let c0 = f(a0.into());
+                            let (p1, m1, p2, m2) = (
+                                unwrap(v(1.0), c0),
+                                unwrap(v(-1.0), c0),
+                                unwrap(v(2.0), c0),
+                                unwrap(v(-2.0), c0),
+                            );
+                            (8.0 * (p1 - m1) - (p2 - m2)) / (12.0 * h)
+                        };
+                        let r = st.euler_rates(t, conv);
+                        let scale = st.momentum_km2_per_day() / body.moments_km2()[0];
+                        let tol = 1e-7 * scale;
+                        assert!(
+                            (d(&|a| a.phi) - r.phi_dot_rad_per_day).abs() < tol,
+                            "{mode} {conv} phidot {} vs {} x={x} t={t}",
+                            d(&|a| a.phi),
+                            r.phi_dot_rad_per_day
+                        );
+                        assert!(
+                            (d(&|a| a.theta) - r.theta_dot_rad_per_day).abs() < tol,
+                            "{mode} {conv} thetadot"
+                        );
+                        assert!(
+                            (d(&|a| a.psi) - r.psi_dot_rad_per_day).abs() < tol,
+                            "{mode} {conv} psidot"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[derive(Clone, Copy)]
+struct EulerAnglesLite {
+    phi: f64,
+    theta: f64,
+    psi: f64,
+}
+
+impl From<tumble::dynamics::EulerAngles> for EulerAnglesLite {
+    fn from(a: tumble::dynamics::EulerAngles) -> Self {
+        EulerAnglesLite {
+            phi: a.phi_rad,
+            theta: a.theta_rad,
+            psi: a.psi_rad,
+        }
+    }
+}
