@@ -585,6 +585,12 @@ impl SpinState {
         self.phi_s.series.is_some() || self.phi_l.series.is_some()
     }
 
+    /// Number of Fourier terms of the phi fast path in (S, L), 0 where the exact route is used.
+    pub fn fast_path_terms(&self) -> (usize, usize) {
+        let len = |f: &PhiForm| f.series.as_ref().map_or(0, |s| s.coef.len());
+        (len(&self.phi_s), len(&self.phi_l))
+    }
+
     /// A full state, with the fast path for phi where it converges.
     pub(crate) fn build(
         body: &Body,
@@ -812,27 +818,14 @@ impl SpinState {
             // LAM: the S-convention is regular (theta_S stays away from 0): R = Rz(phi_S) B(n).
             Mode::Lam => {
                 let phi = self.phi0_s + self.phi_s.advance(&self.jac, t_days, tau);
-                let rho = n[0].hypot(n[1]);
-                let b = [
-                    [n[1] / rho, -n[0] / rho, 0.0],
-                    [n[2] * n[0] / rho, n[2] * n[1] / rho, -rho],
-                    n,
-                ];
                 Attitude {
-                    matrix: rotate_z(phi, b),
+                    matrix: rotate_z(phi, frame_from_z(n)),
                 }
             }
             // SAM: the L-convention is regular: R P = Rz(phi_L) B(n'), n' = (n_i, n_s, n_l).
             Mode::Sam => {
                 let phi = self.phi0_l + self.phi_l.advance(&self.jac, t_days, tau);
-                let np = [n[1], n[2], n[0]];
-                let rho = np[0].hypot(np[1]);
-                let b = [
-                    [np[1] / rho, -np[0] / rho, 0.0],
-                    [np[2] * np[0] / rho, np[2] * np[1] / rho, -rho],
-                    np,
-                ];
-                let q = rotate_z(phi, b);
+                let q = rotate_z(phi, frame_from_z([n[1], n[2], n[0]]));
                 // R = (R P) P^T: body l, i, s are the z, x, y columns of R P.
                 Attitude {
                     matrix: [0, 1, 2].map(|j| [q[j][2], q[j][0], q[j][1]]),
@@ -960,8 +953,19 @@ fn safe_ratio(num: f64, den: f64) -> f64 {
 
 #[inline]
 fn normalize(v: [f64; 3]) -> [f64; 3] {
-    let r = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    [v[0] / r, v[1] / r, v[2] / r]
+    let inv = 1.0 / (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    [v[0] * inv, v[1] * inv, v[2] * inv]
+}
+
+/// `B = Rx(theta) Rz(psi)` from its third row, the unit vector `n = (sin th sin psi, sin th cos psi,
+/// cos th)`, for `sin theta > 0` (the callers pick the convention where it stays away from 0).
+/// n is a unit vector, so `sqrt` of the sum of squares cannot overflow and `hypot` is not needed.
+#[inline]
+fn frame_from_z(n: [f64; 3]) -> [[f64; 3]; 3] {
+    let rho = (n[0] * n[0] + n[1] * n[1]).sqrt();
+    let inv = 1.0 / rho;
+    let (sp, cp) = (n[0] * inv, n[1] * inv);
+    [[cp, -sp, 0.0], [n[2] * sp, n[2] * cp, -rho], n]
 }
 
 /// `Rz(phi) B` for a row-major B.
