@@ -13,8 +13,13 @@
 //!   momentum.
 //!
 //! Modules follow the pipeline: [`elliptic`] (Jacobi functions and elliptic integrals),
-//! [`dynamics`] (bodies, spin states, Euler angles, component periods, the inverse problem).
+//! [`dynamics`] (bodies, spin states, Euler angles, component periods, the inverse problem),
+//! [`timeseries`] (validated time series), [`spectra`] (FFT, dirty spectrum, spectral window, CLEAN,
+//! Lomb-Scargle, peaks).
 
 pub mod dynamics;
 pub mod elliptic;
+pub mod progress;
+pub mod spectra;
+pub mod timeseries;
 pub mod tolerances;

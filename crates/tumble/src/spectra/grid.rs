@@ -1,0 +1,95 @@
+//! Uniform frequency grids and the errors of the spectra module.
+
+use crate::timeseries::{TimeSeries, TimeSeriesError};
+
+/// Errors of the spectra module.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum SpectraError {
+    /// The time series cannot be analysed.
+    #[error(transparent)]
+    Series(#[from] TimeSeriesError),
+    /// A frequency-grid parameter is invalid.
+    #[error("invalid frequency grid: {reason}")]
+    InvalidGrid { reason: String },
+    /// A parameter of a method is out of range.
+    #[error("invalid parameter {name} = {value}: {reason}")]
+    InvalidParameter { name: &'static str, value: f64, reason: &'static str },
+    /// Evenly sampled data are required (FFT power spectrum).
+    #[error(
+        "the FFT power spectrum needs evenly sampled data: step {index} is {step_days} d, the \
+         cadence is {cadence_days} d (relative tolerance {tolerance}); use the dirty spectrum instead"
+    )]
+    UnevenSampling { index: usize, step_days: f64, cadence_days: f64, tolerance: f64 },
+}
+
+/// A uniform frequency grid `f_k = f0 + k df`, `k = 0..n`, in cycles/day.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct FreqGrid {
+    pub f0_cpd: f64,
+    pub df_cpd: f64,
+    pub n: usize,
+}
+
+impl FreqGrid {
+    /// A grid of `n >= 1` frequencies from `f0_cpd` in steps of `df_cpd > 0` (f0 may be negative).
+    pub fn new(f0_cpd: f64, df_cpd: f64, n: usize) -> Result<FreqGrid, SpectraError> {
+        if !f0_cpd.is_finite() {
+            return Err(SpectraError::InvalidGrid {
+                reason: format!("start frequency {f0_cpd} is not finite"),
+            });
+        }
+        if !(df_cpd.is_finite() && df_cpd > 0.0) {
+            return Err(SpectraError::InvalidGrid {
+                reason: format!("step {df_cpd} c/d must be positive and finite"),
+            });
+        }
+        if n == 0 {
+            return Err(SpectraError::InvalidGrid {
+                reason: "the grid has no frequencies".into(),
+            });
+        }
+        Ok(FreqGrid { f0_cpd, df_cpd, n })
+    }
+
+    /// From `fmin` to `fmax` inclusive (up to rounding) in steps of `df`.
+    pub fn from_range(fmin_cpd: f64, fmax_cpd: f64, df_cpd: f64) -> Result<FreqGrid, SpectraError> {
+        if !(fmin_cpd.is_finite() && fmax_cpd.is_finite() && fmax_cpd >= fmin_cpd) {
+            return Err(SpectraError::InvalidGrid {
+                reason: format!("range [{fmin_cpd}, {fmax_cpd}] c/d is empty or not finite"),
+            });
+        }
+        let _ = FreqGrid::new(fmin_cpd, df_cpd, 1)?;
+        // A relative slack so that a range that is a whole number of steps keeps its end point.
+        let n = ((fmax_cpd - fmin_cpd) / df_cpd * (1.0 + 4.0 * f64::EPSILON)).floor() as usize + 1;
+        FreqGrid::new(fmin_cpd, df_cpd, n)
+    }
+
+    /// The grid `fmin..=fmax` with step `1/(oversampling T)` for a series of span T.
+    pub fn for_series(series: &TimeSeries, fmin_cpd: f64, fmax_cpd: f64, oversampling: f64) -> Result<FreqGrid, SpectraError> {
+        series.require("a frequency grid", 2)?;
+        if !(oversampling.is_finite() && oversampling > 0.0) {
+            return Err(SpectraError::InvalidParameter {
+                name: "oversampling",
+                value: oversampling,
+                reason: "must be positive",
+            });
+        }
+        FreqGrid::from_range(fmin_cpd, fmax_cpd, 1.0 / (oversampling * series.span_days()))
+    }
+
+    /// Frequency k, c/d.
+    pub fn freq_cpd(&self, k: usize) -> f64 {
+        self.f0_cpd + k as f64 * self.df_cpd
+    }
+
+    /// The last frequency, c/d.
+    pub fn fmax_cpd(&self) -> f64 {
+        self.freq_cpd(self.n - 1)
+    }
+
+    /// All frequencies, c/d.
+    pub fn freqs_cpd(&self) -> Vec<f64> {
+        (0..self.n).map(|k| self.freq_cpd(k)).collect()
+    }
+}
