@@ -2,10 +2,14 @@
 
 use std::process::ExitCode;
 
-use anyhow::{Context, Result, bail};
-use clap::{Args, Parser, Subcommand};
-use serde_json::{Value, json};
-use tumble::dynamics::{Body, Mode, PeriodSolutions, SpinState, solve_periods_l, solve_periods_s};
+use clap::{Parser, Subcommand};
+
+mod csvio;
+mod observe_cmd;
+mod plot;
+mod spin;
+use observe_cmd::{ObserveArgs, run_observe};
+use spin::{SpinArgs, run_spin, run_table1};
 
 #[derive(Parser)]
 #[command(
@@ -23,6 +27,8 @@ enum Command {
     /// Solve a torque-free spin state and print its component periods in both conventions.
     Spin(SpinArgs),
     /// The four rotation states of the paper's Table 1, solved from their L-convention periods.
+    /// Apply an observing run (nightly windows, random losses, Gaussian noise) to a lightcurve CSV.
+    Observe(ObserveArgs),
     Table1 {
         /// Print JSON (a list of objects) instead of a table.
         #[arg(long)]
@@ -30,71 +36,12 @@ enum Command {
     },
 }
 
-#[derive(Args)]
-struct SpinArgs {
-    /// Ellipsoid semi-axes a,b,c in km (any order).
-    #[arg(long, value_name = "A,B,C", value_parser = parse_triple, conflicts_with = "moments_km2")]
-    semi_axes_km: Option<[f64; 3]>,
-    /// Principal moments of inertia per unit mass in km^2 (any order).
-    #[arg(long, value_name = "IL,II,IS", value_parser = parse_triple)]
-    moments_km2: Option<[f64; 3]>,
-    /// Rotation mode for a state given by periods: lam or sam.
-    #[arg(long)]
-    mode: Option<String>,
-    /// L-convention precession period P_phi_L (days); needs --p-psi-l-days.
-    #[arg(long)]
-    p_phi_l_days: Option<f64>,
-    /// P_psi (days), the same in both conventions (eq 9); with --p-phi-l-days.
-    #[arg(long)]
-    p_psi_l_days: Option<f64>,
-    /// S-convention precession period P_phi_S (days); needs --p-psi-days.
-    #[arg(long)]
-    p_phi_s_days: Option<f64>,
-    /// P_psi (days); with --p-phi-s-days.
-    #[arg(long)]
-    p_psi_days: Option<f64>,
-    /// Body angular velocity at t = 0, W_l,W_i,W_s in rad/day.
-    #[arg(long, value_name = "WL,WI,WS", value_parser = parse_triple, allow_hyphen_values = true)]
-    omega_rad_per_day: Option<[f64; 3]>,
-    /// Rotational energy per unit mass E/mu (km^2/day^2); with --momentum-km2-per-day or --m2e-km2.
-    #[arg(long)]
-    energy_km2_per_day2: Option<f64>,
-    /// Angular momentum per unit mass M/mu (km^2/day).
-    #[arg(long)]
-    momentum_km2_per_day: Option<f64>,
-    /// M^2/(2E) per unit mass (km^2).
-    #[arg(long)]
-    m2e_km2: Option<f64>,
-    /// For a state given by periods, also solve the other mode and report it.
-    #[arg(long)]
-    both: bool,
-    /// Print one JSON object instead of a table.
-    #[arg(long)]
-    json: bool,
-}
-
-fn parse_triple(s: &str) -> Result<[f64; 3], String> {
-    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
-    if parts.len() != 3 {
-        return Err(format!(
-            "expected three comma-separated numbers, got {} in {s:?}",
-            parts.len()
-        ));
-    }
-    let mut out = [0.0; 3];
-    for (k, p) in parts.iter().enumerate() {
-        out[k] = p
-            .parse::<f64>()
-            .map_err(|e| format!("value {} ({p:?}) is not a number: {e}", k + 1))?;
-    }
-    Ok(out)
-}
-
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Spin(args) => run_spin(&args),
         Command::Table1 { json } => run_table1(json),
+        Command::Observe(args) => run_observe(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -103,246 +50,4 @@ fn main() -> ExitCode {
             ExitCode::FAILURE
         }
     }
-}
-
-fn body_from(args: &SpinArgs) -> Result<Body> {
-    match (args.semi_axes_km, args.moments_km2) {
-        (Some(a), None) => Body::from_semi_axes_km(a).context("--semi-axes-km"),
-        (None, Some(m)) => Body::from_moments_km2(m).context("--moments-km2"),
-        _ => bail!("give the shape: --semi-axes-km A,B,C or --moments-km2 IL,II,IS"),
-    }
-}
-
-/// The state and, for a period request, the solutions in both modes.
-fn state_from(args: &SpinArgs, body: &Body) -> Result<(SpinState, Option<PeriodSolutions>)> {
-    let mode = || -> Result<Mode> {
-        let name = args
-            .mode
-            .as_deref()
-            .context("a state given by periods needs --mode lam or --mode sam")?;
-        name.parse::<Mode>().context("--mode")
-    };
-    let l_pair = (args.p_phi_l_days, args.p_psi_l_days);
-    let s_pair = (args.p_phi_s_days, args.p_psi_days);
-    let forms = [
-        l_pair.0.is_some() || l_pair.1.is_some(),
-        s_pair.0.is_some() || s_pair.1.is_some(),
-        args.omega_rad_per_day.is_some(),
-        args.energy_km2_per_day2.is_some()
-            || args.momentum_km2_per_day.is_some()
-            || args.m2e_km2.is_some(),
-    ];
-    if forms.iter().filter(|&&f| f).count() != 1 {
-        bail!(
-            "give exactly one state: --p-phi-l-days with --p-psi-l-days, --p-phi-s-days with \
-             --p-psi-days, --omega-rad-per-day, or --energy-km2-per-day2 with --momentum-km2-per-day \
-             or --m2e-km2"
-        );
-    }
-    if forms[0] {
-        let (Some(p_phi), Some(p_psi)) = l_pair else {
-            bail!("--p-phi-l-days and --p-psi-l-days go together");
-        };
-        let mode = mode()?;
-        let sols = solve_periods_l(body, p_phi, p_psi);
-        let state = sols
-            .get(mode)
-            .clone()
-            .with_context(|| format!("no {mode} state has these periods"))?;
-        return Ok((state, Some(sols)));
-    }
-    if forms[1] {
-        let (Some(p_phi), Some(p_psi)) = s_pair else {
-            bail!("--p-phi-s-days and --p-psi-days go together");
-        };
-        let mode = mode()?;
-        let sols = solve_periods_s(body, p_phi, p_psi);
-        let state = sols
-            .get(mode)
-            .clone()
-            .with_context(|| format!("no {mode} state has these periods"))?;
-        return Ok((state, Some(sols)));
-    }
-    if args.mode.is_some() {
-        bail!(
-            "--mode applies to a state given by periods; the other forms determine the mode themselves"
-        );
-    }
-    if let Some(w) = args.omega_rad_per_day {
-        return Ok((
-            SpinState::from_omega(body, w).context("--omega-rad-per-day")?,
-            None,
-        ));
-    }
-    let energy = args
-        .energy_km2_per_day2
-        .context("--momentum-km2-per-day and --m2e-km2 need --energy-km2-per-day2")?;
-    let state = match (args.momentum_km2_per_day, args.m2e_km2) {
-        (Some(m), None) => SpinState::from_energy_momentum(body, energy, m)?,
-        (None, Some(m2e)) => SpinState::from_m2e(body, m2e, energy)?,
-        _ => bail!("give one of --momentum-km2-per-day or --m2e-km2 with --energy-km2-per-day2"),
-    };
-    Ok((state, None))
-}
-
-fn state_json(state: &SpinState) -> Value {
-    let [l, i, s] = state.body().moments_km2();
-    let p = state.periods();
-    let b = state.bounds();
-    json!({
-        "mode": state.mode().to_string(),
-        "inertia": {"l": l, "i": i, "s": s},
-        "m2e": state.m2e_km2(),
-        "k2": state.k2(),
-        "k2_complement": state.k2_complement(),
-        "x": state.x(),
-        "energy": state.energy_km2_per_day2(),
-        "momentum": state.momentum_km2_per_day(),
-        "taudot_per_day": state.taudot_per_day(),
-        "branch_sign": state.branch_sign(),
-        "time_offset_days": state.time_offset_days(),
-        "periods_days": {
-            "psi_l": p.psi_days,
-            "psi_s": p.psi_days,
-            "theta_l": p.theta_l_days,
-            "theta_s": p.theta_s_days,
-            "phi_l": p.phi_l_days,
-            "phi_s": p.phi_s_days,
-        },
-        "bounds_at_this_momentum": b,
-    })
-}
-
-fn run_spin(args: &SpinArgs) -> Result<()> {
-    let body = body_from(args)?;
-    let (state, sols) = state_from(args, &body)?;
-    // Whatever form the state came in, say whether its periods are also met in the other mode.
-    let sols = sols.unwrap_or_else(|| {
-        let p = state.periods();
-        solve_periods_l(&body, p.phi_l_days, p.psi_days)
-    });
-    let other = Some(sols.get(state.mode().other()));
-    if args.json {
-        let mut v = state_json(&state);
-        if let Some(other) = other {
-            v["other_mode_admissible"] = json!(other.is_ok());
-            if args.both {
-                v["other_mode"] = match other {
-                    Ok(o) => state_json(o),
-                    Err(e) => json!({"error": e.to_string()}),
-                };
-            }
-        }
-        println!("{}", serde_json::to_string_pretty(&v)?);
-        return Ok(());
-    }
-    print_state(&state);
-    if let Some(other) = other {
-        match (other, args.both) {
-            (Ok(o), true) => {
-                println!();
-                println!("The same periods are also met in {}:", o.mode());
-                print_state(o);
-            }
-            (Ok(o), false) => println!(
-                "\nnote: the same periods are also met in {} (show it with --both)",
-                o.mode()
-            ),
-            (Err(e), _) => println!("\nnote: not admissible in {}: {e}", state.mode().other()),
-        }
-    }
-    Ok(())
-}
-
-fn print_state(state: &SpinState) {
-    let [l, i, s] = state.body().moments_km2();
-    let p = state.periods();
-    println!("mode                {}", state.mode());
-    println!("I_l, I_i, I_s       {l:.9}, {i:.9}, {s:.9} km^2 (per unit mass)");
-    println!("M^2/2E              {:.12} km^2", state.m2e_km2());
-    println!(
-        "k^2                 {:.15}  (1 - k^2 = {:.6e})",
-        state.k2(),
-        state.k2_complement()
-    );
-    println!("x                   {:.12}", state.x());
-    println!(
-        "E/mu                {:.12} km^2/day^2",
-        state.energy_km2_per_day2()
-    );
-    println!(
-        "M/mu                {:.12} km^2/day",
-        state.momentum_km2_per_day()
-    );
-    println!();
-    println!(
-        "{:<10} {:>20} {:>20}",
-        "period", "L-convention [d]", "S-convention [d]"
-    );
-    println!(
-        "{:<10} {:>20.12} {:>20.12}",
-        "P_psi", p.psi_days, p.psi_days
-    );
-    println!(
-        "{:<10} {:>20.12} {:>20.12}",
-        "P_theta", p.theta_l_days, p.theta_s_days
-    );
-    println!(
-        "{:<10} {:>20.12} {:>20.12}",
-        "P_phi", p.phi_l_days, p.phi_s_days
-    );
-}
-
-/// The paper's Table 1: (mode, semi-axes km, P_phi_L, P_psi_L days), with the cases that share them.
-const TABLE1: [(Mode, [f64; 3], f64, f64, &str); 4] = [
-    (Mode::Lam, [6.0, 5.0, 3.0], 0.171, 0.493, "LAM cases 1, 2"),
-    (Mode::Lam, [6.0, 3.5, 3.0], 0.317, 0.377, "LAM cases 3, 4"),
-    (Mode::Sam, [6.0, 5.0, 3.0], 0.317, 0.692, "SAM cases 1, 2"),
-    (Mode::Sam, [6.0, 3.5, 3.0], 0.171, 0.613, "SAM cases 3, 4"),
-];
-
-fn run_table1(json_out: bool) -> Result<()> {
-    let mut rows = Vec::new();
-    for (mode, axes, p_phi_l, p_psi_l, cases) in TABLE1 {
-        let body = Body::from_semi_axes_km(axes)?;
-        let state = SpinState::from_periods_l(&body, mode, p_phi_l, p_psi_l)
-            .with_context(|| format!("{cases}: solving the state"))?;
-        rows.push((cases, axes, state));
-    }
-    if json_out {
-        let list: Vec<Value> = rows
-            .iter()
-            .map(|(cases, axes, st)| {
-                let mut v = state_json(st);
-                v["cases"] = json!(cases);
-                v["semi_axes_km"] = json!(axes);
-                v
-            })
-            .collect();
-        println!("{}", serde_json::to_string_pretty(&list)?);
-        return Ok(());
-    }
-    println!(
-        "Table 1 of Samarasinha & Mueller: rotation states solved from the L-convention periods"
-    );
-    println!(
-        "{:<16} {:<12} {:>10} {:>10} {:>10} {:>10} {:>10} {:>14}",
-        "cases", "semi-axes", "P_phi_L", "P_psi", "P_phi_S", "P_th_L", "P_th_S", "k^2"
-    );
-    for (cases, axes, st) in &rows {
-        let p = st.periods();
-        println!(
-            "{:<16} {:<12} {:>10.6} {:>10.6} {:>10.6} {:>10.6} {:>10.6} {:>14.10}",
-            cases,
-            format!("{}x{}x{}", axes[0], axes[1], axes[2]),
-            p.phi_l_days,
-            p.psi_days,
-            p.phi_s_days,
-            p.theta_l_days,
-            p.theta_s_days,
-            st.k2()
-        );
-    }
-    println!("(periods in days; P_psi is the same in both conventions, eq 9)");
-    Ok(())
 }

@@ -19,6 +19,7 @@
 
 pub mod dynamics;
 pub mod elliptic;
+pub mod observing;
 pub mod progress;
 pub mod spectra;
 pub mod timeseries;

@@ -9,16 +9,28 @@ pub enum TimeSeriesError {
     Empty,
     /// The columns have different lengths.
     #[error("column lengths differ: {times} times, {mags} magnitudes, {errs} errors")]
-    LengthMismatch { times: usize, mags: usize, errs: usize },
+    LengthMismatch {
+        times: usize,
+        mags: usize,
+        errs: usize,
+    },
     /// A value is NaN or infinite.
     #[error("{column} at point {index} (0-based, in input order) is not finite: {value}")]
-    NonFinite { column: &'static str, index: usize, value: f64 },
+    NonFinite {
+        column: &'static str,
+        index: usize,
+        value: f64,
+    },
     /// A magnitude error is zero or negative.
     #[error("mag_err at point {index} (0-based, in input order) must be positive, got {value}")]
     NonPositiveError { index: usize, value: f64 },
     /// Too few points for the requested operation.
     #[error("{operation} needs at least {minimum} points, the series has {actual}")]
-    TooShort { operation: &'static str, minimum: usize, actual: usize },
+    TooShort {
+        operation: &'static str,
+        minimum: usize,
+        actual: usize,
+    },
     /// All times are equal: no time base, no frequency resolution.
     #[error("all {n} points have the same time {t_days} d: the series has no time span")]
     ZeroSpan { n: usize, t_days: f64 },
@@ -39,7 +51,11 @@ pub struct TimeSeries {
 impl TimeSeries {
     /// Validate and sort. Duplicate times are allowed (two observers at one instant); NaN or
     /// infinite values and non-positive errors are rejected with the input index.
-    pub fn new(t_days: Vec<f64>, mag: Vec<f64>, mag_err: Option<Vec<f64>>) -> Result<TimeSeries, TimeSeriesError> {
+    pub fn new(
+        t_days: Vec<f64>,
+        mag: Vec<f64>,
+        mag_err: Option<Vec<f64>>,
+    ) -> Result<TimeSeries, TimeSeriesError> {
         let errs = mag_err.as_ref().map_or(t_days.len(), Vec::len);
         if t_days.len() != mag.len() || errs != t_days.len() {
             return Err(TimeSeriesError::LengthMismatch {
@@ -53,7 +69,11 @@ impl TimeSeries {
         }
         for (column, values) in [("time", &t_days), ("mag", &mag)] {
             if let Some((index, &value)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-                return Err(TimeSeriesError::NonFinite { column, index, value });
+                return Err(TimeSeriesError::NonFinite {
+                    column,
+                    index,
+                    value,
+                });
             }
         }
         if let Some(e) = &mag_err {

@@ -110,10 +110,7 @@ proptest! {
             let th = |tt: f64| st.euler_angles(tt, conv).theta_rad;
             let p_theta = p.theta_days(conv);
             prop_assert!((th(t + p_theta) - th(t)).abs() < 1e-10);
-            let expect_half = match (mode, conv) {
-                (Mode::Lam, Convention::L) | (Mode::Sam, Convention::S) => true,
-                _ => false,
-            };
+            let expect_half = matches!((mode, conv), (Mode::Lam, Convention::L) | (Mode::Sam, Convention::S));
             prop_assert_eq!(p_theta == 0.5 * p.psi_days, expect_half);
             prop_assert_eq!(p_theta == p.psi_days, !expect_half);
         }
@@ -196,7 +193,7 @@ fn gauss_legendre(f: impl Fn(f64) -> f64, a: f64, b: f64, panels: usize) -> f64 
     const W: [f64; 5] = [
         0.295_524_224_714_752_9,
         0.269_266_719_309_996_4,
-        0.219_086_362_515_982_0,
+        0.219_086_362_515_982,
         0.149_451_349_150_580_6,
         0.066_671_344_308_688_1,
     ];
@@ -568,9 +565,9 @@ fn quaternion_and_frame() {
                     1.0 - 2.0 * (x * x + y * y),
                 ],
             ];
-            for r in 0..3 {
-                for c in 0..3 {
-                    assert!((q[r][c] - att.matrix[r][c]).abs() < 1e-14);
+            for (qr, ar) in q.iter().zip(&att.matrix) {
+                for (qv, av) in qr.iter().zip(ar) {
+                    assert!((qv - av).abs() < 1e-14);
                 }
             }
             let om = st.omega_body_rad_per_day(t);

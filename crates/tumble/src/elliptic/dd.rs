@@ -112,9 +112,7 @@ impl Dd {
 }
 
 /// pi/2 in double-double.
-pub(crate) const FRAC_PI_2_DD: Dd = Dd::new(1.570_796_326_794_896_6, 6.123_233_995_736_766e-17);
-/// pi in double-double.
-pub(crate) const PI_DD: Dd = Dd::new(std::f64::consts::PI, 1.224_646_799_147_353_2e-16);
+pub(crate) const FRAC_PI_2_DD: Dd = Dd::new(std::f64::consts::FRAC_PI_2, 6.123_233_995_736_766e-17);
 
 #[cfg(test)]
 mod tests {
@@ -133,8 +131,9 @@ mod tests {
     }
 
     #[test]
-    fn pi_constants_are_consistent() {
-        let d = PI_DD.sub(FRAC_PI_2_DD.mul_f64(2.0));
-        assert!(d.to_f64().abs() < 1e-32);
+    fn half_pi_low_part() {
+        // cos(hi) = sin(pi/2 - hi) = lo to within lo^3/6: an independent check of the constant.
+        let hi = FRAC_PI_2_DD.hi;
+        assert!((hi.cos() - FRAC_PI_2_DD.lo).abs() < 1e-32);
     }
 }

@@ -61,8 +61,6 @@ pub struct Jacobi {
     kc_bottom: f64,
     /// 1 - k'_N = m_N/(1 + k'_N).
     omkc_bottom: f64,
-    /// K(m_N) in double-double.
-    k_bottom: Dd,
     /// 1 / prod(1 + k_i): maps u to the bottom argument.
     inv_scale: Dd,
     /// K(m) in double-double.
@@ -142,7 +140,6 @@ impl Jacobi {
             m_bottom: mb,
             kc_bottom: kci.to_f64(),
             omkc_bottom: mb / (1.0 + kci.hi),
-            k_bottom,
             inv_scale: one.div(scale),
             quarter,
             inv_quarter: 1.0 / quarter.hi,
@@ -231,7 +228,7 @@ impl Jacobi {
     pub(crate) fn reduce(&self, u: f64) -> Reduced {
         // Quarter-period count q (nearest integer) and remainder u - qK in double-double.
         let q = (u * self.inv_quarter).round();
-        if !(q.abs() <= MAX_QUARTERS) {
+        if q.is_nan() || q.abs() > MAX_QUARTERS {
             return self.reduce_huge(u);
         }
         let (p, e) = two_prod(q, self.quarter.hi);
@@ -259,7 +256,15 @@ impl Jacobi {
                 (half + 0.5, -cn * inv_d, kc * sn * inv_d, delta_shift)
             }
         };
-        let (s, c, d) = self.ascend(s0, c0, delta0);
+        let (s, mut c, mut d) = self.ascend(s0, c0, delta0);
+        if s * s < 0.25 {
+            // Away from the zeros of cn and dn (|r| well inside K) the ladder's products carry
+            // ~1 eps per level into cn and dn, while sn is accurate to ~2 eps; cn = sqrt(1 - sn^2)
+            // (>= 0 since |r| <= K) and dn = sqrt(1 - m sn^2) (>= sqrt(3)/2, no cancellation)
+            // then lose only sn^2/(1 - sn^2) times the error of sn, under 1/3 of it here.
+            c = ((1.0 - s) * (1.0 + s)).sqrt();
+            d = (1.0 - self.m * s * s).sqrt();
+        }
         Reduced {
             j,
             sn: s,
@@ -335,12 +340,6 @@ impl Jacobi {
         }
         (s, c, d)
     }
-
-    /// K(m_N) at the bottom level (used by tests of the construction).
-    #[cfg(test)]
-    pub(crate) fn bottom_quarter(&self) -> f64 {
-        self.k_bottom.to_f64()
-    }
 }
 
 /// Pi(n; phi | m) for |phi| <= pi/2 given s = sin phi, c = cos phi >= 0, d = sqrt(1 - m s^2).
@@ -361,12 +360,33 @@ pub(crate) fn pi_from_scd(n: f64, m: f64, mc: f64, s: f64, c: f64, d: f64) -> f6
     }
 }
 
-/// Pi(n; phi | m) for n < 0, in the direct Carlson form (DLMF 19.25.14).
+/// Pi(n; phi | m) for n < 0 without cancellation.
+///
+/// The direct form s R_F + (n/3) s^3 R_J subtracts when n < 0 (by a factor ~ sqrt|n|). The
+/// incomplete form of A&S 17.7.17 maps n to N = (m - n)/(1 - n) in (m, 1), 1 - N = mc/(1 - n):
+/// Pi(n; phi) = (-n/(m - n)) (mc/(1 - n)) Pi(N; phi) + (m/(m - n)) F(phi)
+///              + (rho/(m - n)) atan(rho s c/d),  rho = sqrt(-n (m - n)/(1 - n)),
+/// where every term has the sign of s (the elementary term was identified numerically against
+/// mpmath and is checked by the tables), and Pi(N; phi) has all-positive Carlson terms.
 #[inline]
-fn pi_negative_n(n: f64, _m: f64, _mc: f64, s: f64, c: f64, d: f64) -> f64 {
+fn pi_negative_n(n: f64, m: f64, mc: f64, s: f64, c: f64, d: f64) -> f64 {
+    let omn = 1.0 - n;
+    let mmn = m - n;
     let s2 = s * s;
-    let p = 1.0 - n * s2;
-    s * rf_sq(c, d) + (n / 3.0) * s * s2 * rj_sq(c, d, p)
+    let rf = rf_sq(c, d);
+    let f = s * rf;
+    // rho computed as a product of square roots so that n ~ -1e300 does not overflow.
+    let rho = (-n).sqrt() * (mmn / omn).sqrt();
+    let mut val = (m / mmn) * f + (rho / mmn) * (rho * s * c / d).atan();
+    let om_big_n = mc / omn;
+    if om_big_n > 1e-300 {
+        let big_n = mmn / omn;
+        // 1 - N s^2 = (1 - N) + N c^2, both positive.
+        let p = om_big_n + big_n * c * c;
+        let pi_big = f + (big_n / 3.0) * s * s2 * rj_sq(c, d, p);
+        val += (-n / mmn) * om_big_n * pi_big;
+    }
+    val
 }
 
 /// E(phi | m) for |phi| <= pi/2 given s, c >= 0, d, in the all-positive form
@@ -388,17 +408,4 @@ pub(crate) fn e_from_scd(m: f64, mc: f64, s: f64, c: f64, d: f64) -> f64 {
         }
     }
     val
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn bottom_quarter_is_near_pi_over_2() {
-        for m in [0.0, 0.3, 0.9, 1.0 - 1e-12] {
-            let j = Jacobi::new(m).unwrap();
-            assert!((j.bottom_quarter() - std::f64::consts::FRAC_PI_2).abs() < 1e-9);
-        }
-    }
 }

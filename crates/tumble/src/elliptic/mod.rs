@@ -34,7 +34,10 @@
 //! Complete and incomplete integrals are built from Carlson's symmetric forms (via `ellip`) in
 //! terms of `c^2 = cos^2 phi` and `dn^2 = c^2 + mc sin^2 phi`, never `1 - m sin^2 phi`:
 //! `F = s R_F(c^2, dn^2, 1)`, `E = mc s R_F + (m mc/3) s^3 R_D(c^2, 1, dn^2) + m s c/dn`
-//! (all terms positive), `Pi = s R_F + (n/3) s^3 R_J(c^2, dn^2, 1, 1 - n s^2)`.
+//! (all terms positive), `Pi = s R_F + (n/3) s^3 R_J(c^2, dn^2, 1, (1 - n) + n c^2)` for
+//! `0 <= n < 1`. For n < 0 that form subtracts, so Pi is mapped (A&S 17.7.17 and its incomplete
+//! form) to `N = (m - n)/(1 - n)` in (m, 1): `Pi(n) = (-n/(m-n)) (mc/(1-n)) Pi(N) + (m/(m-n)) F
+//! + (rho/(m-n)) atan(rho s c/dn)`, `rho = sqrt(-n (m-n)/(1-n))`, every term of one sign.
 //! [`Jacobi::pi_am`] and [`Jacobi::e_am`] take s, c, dn straight from the Jacobi functions.
 //!
 //! # Error measure

@@ -117,7 +117,7 @@ fn tiny_mc_is_finite() {
             assert!(j.pi_am(-2.0, p, u).is_finite());
         }
         assert!(ellipe_mc(mc).unwrap().is_finite());
-        assert!(ellipf_inc_mc(1.5707963267948966, mc).unwrap().is_finite());
+        assert!(ellipf_inc_mc(FRAC_PI_2, mc).unwrap().is_finite());
     }
 }
 

@@ -14,13 +14,22 @@ pub enum SpectraError {
     InvalidGrid { reason: String },
     /// A parameter of a method is out of range.
     #[error("invalid parameter {name} = {value}: {reason}")]
-    InvalidParameter { name: &'static str, value: f64, reason: &'static str },
+    InvalidParameter {
+        name: &'static str,
+        value: f64,
+        reason: &'static str,
+    },
     /// Evenly sampled data are required (FFT power spectrum).
     #[error(
         "the FFT power spectrum needs evenly sampled data: step {index} is {step_days} d, the \
          cadence is {cadence_days} d (relative tolerance {tolerance}); use the dirty spectrum instead"
     )]
-    UnevenSampling { index: usize, step_days: f64, cadence_days: f64, tolerance: f64 },
+    UnevenSampling {
+        index: usize,
+        step_days: f64,
+        cadence_days: f64,
+        tolerance: f64,
+    },
 }
 
 /// A uniform frequency grid `f_k = f0 + k df`, `k = 0..n`, in cycles/day.
@@ -66,7 +75,12 @@ impl FreqGrid {
     }
 
     /// The grid `fmin..=fmax` with step `1/(oversampling T)` for a series of span T.
-    pub fn for_series(series: &TimeSeries, fmin_cpd: f64, fmax_cpd: f64, oversampling: f64) -> Result<FreqGrid, SpectraError> {
+    pub fn for_series(
+        series: &TimeSeries,
+        fmin_cpd: f64,
+        fmax_cpd: f64,
+        oversampling: f64,
+    ) -> Result<FreqGrid, SpectraError> {
         series.require("a frequency grid", 2)?;
         if !(oversampling.is_finite() && oversampling > 0.0) {
             return Err(SpectraError::InvalidParameter {
@@ -75,7 +89,11 @@ impl FreqGrid {
                 reason: "must be positive",
             });
         }
-        FreqGrid::from_range(fmin_cpd, fmax_cpd, 1.0 / (oversampling * series.span_days()))
+        FreqGrid::from_range(
+            fmin_cpd,
+            fmax_cpd,
+            1.0 / (oversampling * series.span_days()),
+        )
     }
 
     /// Frequency k, c/d.
