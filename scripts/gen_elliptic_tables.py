@@ -27,8 +27,9 @@ from mpmath import mp, mpf
 
 mp.dps = 50
 SEED = 20261212
-OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "crates", "tumble", "tests",
-                   "data", "elliptic")
+# TUMBLE_TABLE_OUT redirects the output (CI regenerates into a temporary folder and compares).
+OUT = os.environ.get("TUMBLE_TABLE_OUT") or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "crates", "tumble", "tests", "data", "elliptic")
 
 N_JACOBI_UNIFORM = 700
 N_JACOBI_NEAR1 = 700
