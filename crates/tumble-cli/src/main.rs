@@ -7,8 +7,11 @@ use clap::{Parser, Subcommand};
 mod csvio;
 mod observe_cmd;
 mod plot;
+mod progress_bar;
+mod spectrum_cmd;
 mod spin;
 use observe_cmd::{ObserveArgs, run_observe};
+use spectrum_cmd::{SpectrumArgs, run_spectrum};
 use spin::{SpinArgs, run_spin, run_table1};
 
 #[derive(Parser)]
@@ -27,6 +30,8 @@ enum Command {
     /// Solve a torque-free spin state and print its component periods in both conventions.
     Spin(SpinArgs),
     /// The four rotation states of the paper's Table 1, solved from their L-convention periods.
+    /// Spectrum of a time series (fft, dirty, clean, lomb-scargle) with peaks and a plot.
+    Spectrum(SpectrumArgs),
     /// Apply an observing run (nightly windows, random losses, Gaussian noise) to a lightcurve CSV.
     Observe(ObserveArgs),
     Table1 {
@@ -42,6 +47,7 @@ fn main() -> ExitCode {
         Command::Spin(args) => run_spin(&args),
         Command::Table1 { json } => run_table1(json),
         Command::Observe(args) => run_observe(&args),
+        Command::Spectrum(args) => run_spectrum(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -8,5 +8,25 @@ mod grid;
 pub use grid::{FreqGrid, SpectraError};
 
 // --- direct sums, window, CLEAN, FFT, fast path (one engineer) ---
+mod clean;
+mod direct;
+mod fft;
+mod nufft;
+pub use clean::{CleanComponent, CleanOptions, CleanResult, StopReason, clean};
+pub use direct::{
+    ComplexSpectrum, FAST_MIN_REL_TOL, MAX_GRID_LEN, SEED_EVERY, SumMethod, dirty_spectrum,
+    spectral_window,
+};
+pub use fft::{DEFAULT_CADENCE_REL_TOL, FftOptions, PowerSpectrum, Taper, fft_power_spectrum};
 
 // --- Lomb-Scargle and peaks (another engineer) ---
+mod lomb_scargle;
+mod peaks;
+pub use lomb_scargle::{
+    LombScargleOptions, LsMethod, LsNormalization, Periodogram, RESEED_STEPS,
+    false_alarm_probability, fast_half_width, lomb_scargle,
+};
+pub use peaks::{
+    Alias, AliasKind, MAX_SIDELOBES, Peak, PeakOptions, SIDELOBE_MIN_REL_POWER,
+    SIDELOBE_POWER_FACTOR, annotate_false_alarm, find_peaks, window_sidelobes,
+};

@@ -1,0 +1,419 @@
+//! `tumble spectrum`: FFT power spectrum, dirty spectrum, CLEAN or Lomb-Scargle of a time series,
+//! with peaks, a plot and the data behind it.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Result, bail};
+use clap::{Args, ValueEnum};
+use serde_json::json;
+use tumble::spectra::{
+    CleanOptions, FftOptions, FreqGrid, LombScargleOptions, LsMethod, Peak, PeakOptions, SumMethod,
+    Taper, clean, dirty_spectrum, fft_power_spectrum, find_peaks, lomb_scargle, spectral_window,
+};
+use tumble::timeseries::TimeSeries;
+
+use crate::csvio::{CsvColumns, csv_text, ensure_dir, read_series, write_atomic};
+use crate::plot::{self, Panel, Series};
+use crate::progress_bar::Bar;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Method {
+    /// Power spectrum of evenly sampled data by real FFT (the paper's Figures 1-2).
+    Fft,
+    /// Dirty spectrum (direct Fourier transform of the gapped data) and its spectral window.
+    Dirty,
+    /// CLEAN (Roberts, Lehar & Dreher 1987): dirty, clean and residual spectra, components.
+    Clean,
+    /// Generalised (floating-mean, weighted) Lomb-Scargle periodogram.
+    LombScargle,
+}
+
+#[derive(Args)]
+pub struct SpectrumArgs {
+    /// Time-series CSV (header line; time, magnitude and optional error columns).
+    pub input: PathBuf,
+    /// Output folder: spectrum.csv, window.csv (dirty/clean), peaks.json, spectrum.png/.svg.
+    #[arg(long)]
+    pub out: PathBuf,
+    #[arg(long, value_enum, default_value_t = Method::LombScargle)]
+    pub method: Method,
+    /// Highest frequency, cycles/day.
+    #[arg(long, default_value_t = 20.0)]
+    pub fmax_cpd: f64,
+    /// Lowest frequency, cycles/day (not for fft and clean, which start at 0).
+    #[arg(long, default_value_t = 0.0)]
+    pub fmin_cpd: f64,
+    /// Frequency step as a fraction of the resolution 1/T: df = 1/(oversampling T).
+    #[arg(long, default_value_t = 10.0)]
+    pub oversampling: f64,
+    /// Use the fast (non-uniform FFT) path instead of the direct sums, at this relative accuracy.
+    #[arg(long)]
+    pub fast_rel_tol: Option<f64>,
+    /// CLEAN gain.
+    #[arg(long, default_value_t = 0.5)]
+    pub gain: f64,
+    /// CLEAN iteration limit.
+    #[arg(long, default_value_t = 500)]
+    pub max_iterations: usize,
+    /// CLEAN stops when the highest residual amplitude falls below this (mag).
+    #[arg(long)]
+    pub noise_threshold_mag: Option<f64>,
+    /// FFT zero padding factor (1 = none).
+    #[arg(long, default_value_t = 4)]
+    pub zero_pad: usize,
+    /// FFT taper.
+    #[arg(long, value_enum, default_value_t = TaperArg::None)]
+    pub taper: TaperArg,
+    /// Peaks below this signal-to-noise ratio are not reported.
+    #[arg(long, default_value_t = 4.0)]
+    pub min_snr: f64,
+    /// Width of the local noise estimate for the peaks' SNR, c/d (default: 2, or 8 resolution
+    /// elements for short series).
+    #[arg(long)]
+    pub noise_window_cpd: Option<f64>,
+    /// At most this many peaks.
+    #[arg(long, default_value_t = 30)]
+    pub max_peaks: usize,
+    #[command(flatten)]
+    pub columns: CsvColumns,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum TaperArg {
+    None,
+    Hann,
+}
+
+fn sum_method(args: &SpectrumArgs) -> Result<SumMethod> {
+    match args.fast_rel_tol {
+        None => Ok(SumMethod::Direct),
+        Some(t) if t.is_finite() && t > 0.0 && t < 1.0 => Ok(SumMethod::Fast { rel_tol: t }),
+        Some(t) => bail!("--fast-rel-tol must be in (0, 1), got {t}"),
+    }
+}
+
+/// The spectra only use time differences: shift to the first time so that JD inputs keep their
+/// phase accuracy (f t with t ~ 2.4e6 d would cost 9 digits).
+fn relative_times(series: &TimeSeries) -> Result<(TimeSeries, f64)> {
+    let t0 = series.t_days()[0];
+    let t: Vec<f64> = series.t_days().iter().map(|t| t - t0).collect();
+    let s = TimeSeries::new(
+        t,
+        series.mag().to_vec(),
+        series.mag_err().map(<[f64]>::to_vec),
+    )?;
+    Ok((s, t0))
+}
+
+fn peaks_json(peaks: &[Peak]) -> serde_json::Value {
+    json!(
+        peaks
+            .iter()
+            .map(|p| {
+                let mut v = json!({
+                    "freq_cpd": p.freq_cpd,
+                    "period_days": 1.0 / p.freq_cpd,
+                    "power": p.power,
+                    "snr": p.snr,
+                });
+                if let Some(fap) = p.false_alarm {
+                    v["false_alarm"] = json!(fap);
+                }
+                if let Some(a) = &p.alias_of {
+                    v["alias_of"] = json!(a.parent_freq_cpd);
+                    v["alias_kind"] = json!(format!("{:?}", a.kind));
+                }
+                v
+            })
+            .collect::<Vec<_>>()
+    )
+}
+
+pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
+    let read = read_series(&args.input, &args.columns)?;
+    if read.skipped_rows > 0 {
+        eprintln!(
+            "note: skipped {} invalid rows of {}",
+            read.skipped_rows,
+            args.input.display()
+        );
+    }
+    if read.was_unsorted {
+        eprintln!(
+            "note: {} is not in time order; sorted",
+            args.input.display()
+        );
+    }
+    let dups = read.series.duplicate_times();
+    if dups > 0 {
+        eprintln!("note: {dups} points share their time with another point");
+    }
+    let (series, t0) = relative_times(&read.series)?;
+    series.require("a spectrum", 3)?;
+    if !(args.fmax_cpd.is_finite() && args.fmax_cpd > 0.0) {
+        bail!("--fmax-cpd must be positive, got {}", args.fmax_cpd);
+    }
+    ensure_dir(&args.out)?;
+    let span = series.span_days();
+    let resolution = 1.0 / span;
+    let method = sum_method(args)?;
+    let out = |name: &str| args.out.join(name);
+    let (grid, power, amplitude, window, extra_panel): (
+        FreqGrid,
+        Vec<f64>,
+        Option<Vec<f64>>,
+        Option<(FreqGrid, Vec<f64>)>,
+        Option<(String, Vec<f64>)>,
+    ) = match args.method {
+        Method::Fft => {
+            let opts = FftOptions {
+                zero_pad_factor: args.zero_pad,
+                taper: match args.taper {
+                    TaperArg::None => Taper::None,
+                    TaperArg::Hann => Taper::Hann,
+                },
+                ..FftOptions::default()
+            };
+            let ps = fft_power_spectrum(&series, &opts)?;
+            // Keep the requested range.
+            let keep = (0..ps.grid.n)
+                .filter(|&k| ps.grid.freq_cpd(k) <= args.fmax_cpd)
+                .count()
+                .max(1);
+            let grid = FreqGrid::new(ps.grid.f0_cpd, ps.grid.df_cpd, keep)?;
+            (
+                grid,
+                ps.power[..keep].to_vec(),
+                Some(ps.amplitude[..keep].to_vec()),
+                None,
+                None,
+            )
+        }
+        Method::Dirty => {
+            let grid = FreqGrid::from_range(
+                args.fmin_cpd.max(0.0),
+                args.fmax_cpd,
+                resolution / args.oversampling,
+            )?;
+            let d = dirty_spectrum(&series, &grid, method)?;
+            let wgrid = FreqGrid::new(
+                0.0,
+                grid.df_cpd,
+                ((args.fmax_cpd / grid.df_cpd).floor() as usize) + 1,
+            )?;
+            let w = spectral_window(&series, &wgrid, method)?;
+            let p = d.power();
+            let amp = p.iter().map(|v| 2.0 * v.sqrt()).collect();
+            (grid, p, Some(amp), Some((wgrid, w.power())), None)
+        }
+        Method::Clean => {
+            let bar = Bar::new("CLEAN");
+            let opts = CleanOptions {
+                fmax_cpd: args.fmax_cpd,
+                oversampling: args.oversampling,
+                gain: args.gain,
+                max_iterations: args.max_iterations,
+                noise_threshold: args.noise_threshold_mag,
+                method,
+                ..CleanOptions::default()
+            };
+            let r = clean(&series, &opts, &bar)?;
+            bar.finish();
+            let comps = r
+                .components
+                .iter()
+                .map(|c| vec![c.freq_cpd, c.amplitude, c.phase_rad]);
+            write_atomic(
+                &out("components.csv"),
+                csv_text(&["freq_cpd", "amplitude", "phase_rad"], comps).as_bytes(),
+            )?;
+            let rows = (0..r.grid.n).map(|k| {
+                vec![
+                    r.grid.freq_cpd(k),
+                    r.dirty_power[k],
+                    r.clean_power[k],
+                    r.residual_power[k],
+                ]
+            });
+            write_atomic(
+                &out("clean_dirty_residual.csv"),
+                csv_text(
+                    &["freq_cpd", "dirty_power", "clean_power", "residual_power"],
+                    rows,
+                )
+                .as_bytes(),
+            )?;
+            eprintln!(
+                "CLEAN: {} iterations ({:?}), {} components, clean beam sigma {:.5} c/d",
+                r.iterations,
+                r.stop_reason,
+                r.components.len(),
+                r.beam_sigma_cpd
+            );
+            let amp = r.clean_power.iter().map(|v| 2.0 * v.sqrt()).collect();
+            (
+                r.grid,
+                r.clean_power.clone(),
+                Some(amp),
+                Some((r.window.grid, r.window.power())),
+                Some(("dirty".into(), r.dirty_power)),
+            )
+        }
+        Method::LombScargle => {
+            let grid = FreqGrid::from_range(
+                args.fmin_cpd.max(resolution / args.oversampling),
+                args.fmax_cpd,
+                resolution / args.oversampling,
+            )?;
+            let opts = LombScargleOptions {
+                method: match method {
+                    SumMethod::Direct => LsMethod::Direct,
+                    SumMethod::Fast { rel_tol } => LsMethod::Fast { rel_tol },
+                },
+                ..LombScargleOptions::default()
+            };
+            let p = lomb_scargle(&series, &grid, &opts)?;
+            (grid, p.power, None, None, None)
+        }
+    };
+
+    // spectrum.csv
+    let rows = (0..grid.n).map(|k| {
+        let mut row = vec![grid.freq_cpd(k), power[k]];
+        if let Some(a) = &amplitude {
+            row.push(a[k]);
+        }
+        row
+    });
+    let header: &[&str] = if amplitude.is_some() {
+        &["freq_cpd", "power", "amplitude"]
+    } else {
+        &["freq_cpd", "power"]
+    };
+    write_atomic(&out("spectrum.csv"), csv_text(header, rows).as_bytes())?;
+    if let Some((wg, wp)) = &window {
+        let rows = (0..wg.n).map(|k| vec![wg.freq_cpd(k), wp[k]]);
+        write_atomic(
+            &out("window.csv"),
+            csv_text(&["freq_cpd", "power"], rows).as_bytes(),
+        )?;
+    }
+
+    // peaks.json
+    let peak_opts = PeakOptions {
+        // Short series: the noise window must span several resolution elements.
+        noise_window_cpd: args
+            .noise_window_cpd
+            .unwrap_or(2.0f64.max(8.0 * resolution)),
+        min_snr: args.min_snr,
+        max_peaks: args.max_peaks,
+        ..PeakOptions::for_span(span)
+    };
+    let wref = window.as_ref().map(|(g, p)| (g, p.as_slice()));
+    let peaks = find_peaks(&grid, &power, wref, &peak_opts)?;
+    write_atomic(
+        &out("peaks.json"),
+        serde_json::to_string_pretty(&peaks_json(&peaks))?.as_bytes(),
+    )?;
+
+    // plot
+    let freqs = grid.freqs_cpd();
+    let mut panels = Vec::new();
+    let extra_y;
+    if let Some((label, y)) = extra_panel {
+        extra_y = y;
+        panels.push(Panel {
+            title: format!("{} ({label} spectrum)", file_label(&args.input)),
+            x_label: "frequency [cycles/day]",
+            y_label: "power [mag^2]",
+            series: vec![Series {
+                label: "dirty",
+                x: &freqs,
+                y: &extra_y,
+                points: false,
+                color: plot::GREY,
+            }],
+            markers: vec![],
+            invert_y: false,
+        });
+    }
+    let name = match args.method {
+        Method::Fft => "FFT power",
+        Method::Dirty => "dirty spectrum",
+        Method::Clean => "clean spectrum",
+        Method::LombScargle => "Lomb-Scargle",
+    };
+    panels.push(Panel {
+        title: format!("{} ({name})", file_label(&args.input)),
+        x_label: "frequency [cycles/day]",
+        y_label: if args.method == Method::LombScargle {
+            "power (normalised)"
+        } else {
+            "power [mag^2]"
+        },
+        series: vec![Series {
+            label: name,
+            x: &freqs,
+            y: &power,
+            points: false,
+            color: if args.method == Method::Clean {
+                plot::RED
+            } else {
+                plot::BLUE
+            },
+        }],
+        markers: peaks
+            .iter()
+            .filter(|p| p.alias_of.is_none())
+            .take(8)
+            .map(|p| (p.freq_cpd, format!("{:.4}", p.freq_cpd)))
+            .collect(),
+        invert_y: false,
+    });
+    plot::plot_panels(&out("spectrum"), &panels)?;
+
+    let summary = json!({
+        "input": args.input.display().to_string(),
+        "method": format!("{:?}", args.method),
+        "points": series.len(),
+        "time_origin_days": t0,
+        "time_format": read.time_format.to_string(),
+        "time_column": read.time_col,
+        "span_days": span,
+        "resolution_cpd": resolution,
+        "grid": grid,
+        "peaks": peaks.len(),
+    });
+    write_atomic(
+        &out("summary.json"),
+        serde_json::to_string_pretty(&summary)?.as_bytes(),
+    )?;
+    eprintln!(
+        "{} points over {:.3} d (resolution {:.5} c/d); {} peaks; wrote {}",
+        series.len(),
+        span,
+        resolution,
+        peaks.len(),
+        args.out.display()
+    );
+    for p in peaks.iter().take(5) {
+        eprintln!(
+            "  {:>10.5} c/d  P = {:>10.6} d  power {:.4e}  SNR {:.1}{}",
+            p.freq_cpd,
+            1.0 / p.freq_cpd,
+            p.power,
+            p.snr,
+            p.alias_of
+                .as_ref()
+                .map(|a| format!("  (alias of {:.5})", a.parent_freq_cpd))
+                .unwrap_or_default()
+        );
+    }
+    Ok(())
+}
+
+fn file_label(p: &Path) -> String {
+    p.file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default()
+}

@@ -1,0 +1,404 @@
+//! CLEAN deconvolution of the dirty spectrum (Roberts, Lehar & Dreher 1987, AJ 93, 968).
+//!
+//! The residual starts as the dirty spectrum `D` on `0..=fmax`. Each iteration takes the frequency
+//! `nu_p` of the largest `|R|`, solves `R(nu_p) = a + a* W(2 nu_p)` for the complex amplitude of the
+//! `+nu_p` component (the `-nu_p` mirror leaks into `+nu_p` through the window),
+//! `a = [R(nu_p) - R*(nu_p) W(2 nu_p)] / (1 - |W(2 nu_p)|^2)`, and subtracts `g a W(nu - nu_p) +
+//! g a* W(nu + nu_p)` (gain g). The window is needed on `0..=2 fmax` (and by Hermitian symmetry at
+//! negative frequencies). The clean spectrum is the components convolved with a Gaussian beam fitted
+//! to the window's main lobe, plus the residual.
+
+use num_complex::Complex64;
+
+use super::direct::{MAX_GRID_LEN, Prepared, check_grid, hermitian_sum};
+use super::{ComplexSpectrum, FreqGrid, SpectraError, SumMethod};
+use crate::progress::Progress;
+use crate::timeseries::TimeSeries;
+
+/// Below this `1 - |W(2 nu_p)|^2` the component and its mirror are not separable (`nu_p` within
+/// ~1e-6/T of zero, or exactly 0); the peak is then split evenly, `a = R/2`, which is exact at
+/// `nu_p = 0` where `W(2 nu_p) = 1` and `R(0)` is real.
+const MIRROR_DENOM_MIN: f64 = 1e-12;
+
+/// The beam is truncated where it falls below `exp(-BEAM_CUTOFF_SIGMAS^2 / 2)` ≈ 1.3e-14 of its
+/// peak, below the rounding of the residual it is added to.
+const BEAM_CUTOFF_SIGMAS: f64 = 8.0;
+
+/// Options of [`clean`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CleanOptions {
+    /// Highest frequency of the clean spectrum, c/d.
+    pub fmax_cpd: f64,
+    /// Grid step, c/d, at most `1/(2T)`; default `1/(oversampling T)`.
+    pub df_cpd: Option<f64>,
+    /// Points per resolution element `1/T` when `df_cpd` is not given, at least 2.
+    pub oversampling: f64,
+    /// Fraction of each peak removed per iteration, in (0, 1].
+    pub gain: f64,
+    /// Iteration limit.
+    pub max_iterations: usize,
+    /// Stop when the largest residual sinusoid amplitude `2 |R|` (mag) falls below this.
+    pub noise_threshold: Option<f64>,
+    /// How the dirty spectrum and the window are summed.
+    pub method: SumMethod,
+}
+
+impl Default for CleanOptions {
+    fn default() -> Self {
+        CleanOptions {
+            fmax_cpd: 20.0,
+            df_cpd: None,
+            oversampling: 10.0,
+            gain: 0.5,
+            max_iterations: 500,
+            noise_threshold: None,
+            method: SumMethod::Direct,
+        }
+    }
+}
+
+/// One clean component: the real sinusoid `amplitude cos(2 pi freq (t - t_ref) + phase)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CleanComponent {
+    pub freq_cpd: f64,
+    /// Of the real sinusoid, mag.
+    pub amplitude: f64,
+    /// At `t_ref_days` of the result, rad.
+    pub phase_rad: f64,
+}
+
+/// Why CLEAN stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StopReason {
+    /// `max_iterations` were made.
+    IterationLimit,
+    /// The largest residual amplitude fell below `noise_threshold`.
+    NoiseThreshold,
+    /// The residual is exactly zero (nothing left to clean).
+    ZeroResidual,
+}
+
+/// Output of [`clean`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct CleanResult {
+    /// `0..=fmax`, non-negative frequencies.
+    pub grid: FreqGrid,
+    pub dirty_power: Vec<f64>,
+    pub clean_power: Vec<f64>,
+    pub residual_power: Vec<f64>,
+    /// Over `0..=2 fmax` (Hermitian: `W(-nu) = W*(nu)`).
+    pub window: ComplexSpectrum,
+    /// Merged per frequency bin, strongest first.
+    pub components: Vec<CleanComponent>,
+    /// Standard deviation of the Gaussian clean beam (in the complex amplitude), c/d.
+    pub beam_sigma_cpd: f64,
+    pub iterations: usize,
+    pub stop_reason: StopReason,
+    /// Time origin of the phases (the first time of the series), days.
+    pub t_ref_days: f64,
+    /// Weighted mean time of the data relative to `t_ref_days`, days: components are merged at this
+    /// epoch, where the phase of a line is least correlated with its frequency.
+    pub t_mid_rel_days: f64,
+}
+
+impl CleanResult {
+    /// Components merged into one sinusoid per line: the strongest remaining component absorbs every
+    /// remaining one within `radius_cpd` of it (no chaining, so a weak bridge of noise components
+    /// cannot join two lines), complex amplitudes summed at the data's mean epoch (so that a line
+    /// falling between grid bins, split by CLEAN over neighbouring bins, is counted whole),
+    /// frequency the amplitude-weighted mean. A radius of the beam's half width at half maximum
+    /// (`1.18 beam_sigma_cpd`, about the resolution limit) merges a line's bins without merging
+    /// resolved lines. Strongest first.
+    pub fn merged_components(&self, radius_cpd: f64) -> Vec<CleanComponent> {
+        let at_mid = |c: &CleanComponent| {
+            Complex64::from_polar(
+                0.5 * c.amplitude,
+                c.phase_rad + std::f64::consts::TAU * c.freq_cpd * self.t_mid_rel_days,
+            )
+        };
+        // `components` is strongest first.
+        let mut used = vec![false; self.components.len()];
+        let mut out: Vec<CleanComponent> = Vec::new();
+        for (i, head) in self.components.iter().enumerate() {
+            if used[i] {
+                continue;
+            }
+            let (mut sum, mut weight, mut moment) = (Complex64::ZERO, 0.0, 0.0);
+            for (j, c) in self.components.iter().enumerate().skip(i) {
+                if !used[j] && (c.freq_cpd - head.freq_cpd).abs() <= radius_cpd {
+                    used[j] = true;
+                    sum += at_mid(c);
+                    weight += c.amplitude;
+                    moment += c.amplitude * c.freq_cpd;
+                }
+            }
+            let freq = moment / weight;
+            out.push(CleanComponent {
+                freq_cpd: freq,
+                amplitude: 2.0 * sum.norm(),
+                phase_rad: wrap_phase(
+                    sum.arg() - std::f64::consts::TAU * freq * self.t_mid_rel_days,
+                ),
+            });
+        }
+        out.sort_by(|a, b| b.amplitude.total_cmp(&a.amplitude));
+        out
+    }
+}
+
+fn wrap_phase(p: f64) -> f64 {
+    p.rem_euclid(std::f64::consts::TAU)
+}
+
+fn invalid(name: &'static str, value: f64, reason: &'static str) -> SpectraError {
+    SpectraError::InvalidParameter {
+        name,
+        value,
+        reason,
+    }
+}
+
+impl CleanOptions {
+    /// Error unless every option is in range.
+    pub fn validate(&self) -> Result<(), SpectraError> {
+        if !(self.fmax_cpd.is_finite() && self.fmax_cpd > 0.0) {
+            return Err(invalid(
+                "fmax_cpd",
+                self.fmax_cpd,
+                "must be positive and finite",
+            ));
+        }
+        if let Some(df) = self.df_cpd {
+            if !(df.is_finite() && df > 0.0) {
+                return Err(invalid("df_cpd", df, "must be positive and finite"));
+            }
+        } else if !(self.oversampling.is_finite() && self.oversampling > 0.0) {
+            return Err(invalid(
+                "oversampling",
+                self.oversampling,
+                "must be positive and finite",
+            ));
+        }
+        if !(self.gain > 0.0 && self.gain <= 1.0) {
+            return Err(invalid("gain", self.gain, "must be in (0, 1]"));
+        }
+        if let Some(th) = self.noise_threshold
+            && !(th.is_finite() && th >= 0.0)
+        {
+            return Err(invalid(
+                "noise_threshold",
+                th,
+                "must be non-negative and finite",
+            ));
+        }
+        self.method.validate()
+    }
+}
+
+/// CLEAN the dirty spectrum of `series` (Roberts et al. 1987). Progress: one unit per sum (dirty
+/// spectrum, window), per iteration and for the restoration.
+pub fn clean(
+    series: &TimeSeries,
+    opts: &CleanOptions,
+    progress: &dyn Progress,
+) -> Result<CleanResult, SpectraError> {
+    opts.validate()?;
+    let prep = Prepared::new(series, "CLEAN")?;
+    let span = series.span_days();
+    let df = opts.df_cpd.unwrap_or(1.0 / (opts.oversampling * span));
+    // Times lie within T/2 of their centre, so every phasor of W(nu) stays within a quarter turn of
+    // the others for nu < 1/(2T): the main lobe reaches at least that far, and a grid step up to it
+    // puts a sample on the lobe for the beam fit. A coarser step may land on an alias instead.
+    if df * span > 0.5 {
+        return Err(match opts.df_cpd {
+            Some(d) => invalid(
+                "df_cpd",
+                d,
+                "must be at most 1/(2T) to resolve the window's main lobe",
+            ),
+            None => invalid(
+                "oversampling",
+                opts.oversampling,
+                "must be at least 2 to resolve the window's main lobe",
+            ),
+        });
+    }
+    if opts.fmax_cpd / df >= (MAX_GRID_LEN / 2) as f64 {
+        return Err(SpectraError::InvalidGrid {
+            reason: format!(
+                "fmax {} c/d at step {df} c/d needs more than {} frequencies",
+                opts.fmax_cpd,
+                MAX_GRID_LEN / 2
+            ),
+        });
+    }
+    let grid = FreqGrid::from_range(0.0, opts.fmax_cpd, df)?;
+    let n = grid.n;
+    let wgrid = FreqGrid::new(0.0, df, 2 * n - 1)?;
+    check_grid(&wgrid)?;
+    progress.start(opts.max_iterations as u64 + 3);
+
+    let q = prep.centred_weights(series);
+    let dirty = hermitian_sum(&prep.tau_days, &q, &grid, opts.method);
+    progress.advance(1);
+    let inv_n = 1.0 / series.len() as f64;
+    let w = hermitian_sum(
+        &prep.tau_days,
+        &vec![inv_n; series.len()],
+        &wgrid,
+        opts.method,
+    );
+    progress.advance(1);
+    let t_mid_rel_days = prep.tau_days.iter().sum::<f64>() * inv_n;
+
+    let mut residual = dirty.clone();
+    let mut power: Vec<f64> = residual.iter().map(|v| v.norm_sqr()).collect();
+    // First maximum of |R|^2 (ties to the lower frequency, reproducibly).
+    let argmax = |pw: &[f64]| {
+        let mut best = (0, -1.0);
+        for (k, &p) in pw.iter().enumerate() {
+            if p > best.1 {
+                best = (k, p);
+            }
+        }
+        best
+    };
+    let mut best = argmax(&power);
+    let mut bins = vec![Complex64::ZERO; n];
+    let mut iterations = 0;
+    let threshold2 = opts.noise_threshold.map(|t| 0.25 * t * t);
+    let stop_reason = loop {
+        if iterations == opts.max_iterations {
+            break StopReason::IterationLimit;
+        }
+        let (p, peak2) = best;
+        if peak2 <= 0.0 {
+            break StopReason::ZeroResidual;
+        }
+        if threshold2.is_some_and(|t2| peak2 < t2) {
+            break StopReason::NoiseThreshold;
+        }
+        let rp = residual[p];
+        let w2 = w[2 * p];
+        let denom = 1.0 - w2.norm_sqr();
+        let a = if denom > MIRROR_DENOM_MIN {
+            (rp - rp.conj() * w2) / denom
+        } else {
+            0.5 * rp
+        };
+        let c = opts.gain * a;
+        let cc = c.conj();
+        bins[p] += c;
+        // R_k -= c W(nu_k - nu_p) + c* W(nu_k + nu_p), W(-nu) = W*(nu).
+        // Split at k = p so neither loop branches on the sign of nu_k - nu_p; the power is kept per
+        // bin and searched afterwards (a dependent max in the loop would serialise it).
+        let (below, above) = residual.split_at_mut(p);
+        let (pw_below, pw_above) = power.split_at_mut(p);
+        for (k, (r, pw)) in below.iter_mut().zip(pw_below.iter_mut()).enumerate() {
+            *r -= c * w[p - k].conj() + cc * w[k + p];
+            *pw = r.norm_sqr();
+        }
+        for (j, (r, pw)) in above.iter_mut().zip(pw_above.iter_mut()).enumerate() {
+            *r -= c * w[j] + cc * w[j + 2 * p];
+            *pw = r.norm_sqr();
+        }
+        best = argmax(&power);
+        iterations += 1;
+        progress.advance(1);
+    };
+    if iterations < opts.max_iterations {
+        progress.advance((opts.max_iterations - iterations) as u64);
+    }
+
+    let beam_sigma_cpd = fit_beam(&w, df)?;
+    let mut restored = residual.clone();
+    let half = (BEAM_CUTOFF_SIGMAS * beam_sigma_cpd / df).ceil() as usize;
+    let beam: Vec<f64> = (0..=half)
+        .map(|j| {
+            let x = j as f64 * df / beam_sigma_cpd;
+            (-0.5 * x * x).exp()
+        })
+        .collect();
+    for (p, &c) in bins
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| **c != Complex64::ZERO)
+    {
+        let lo = p.saturating_sub(half);
+        let hi = (p + half).min(n - 1);
+        for (k, r) in restored.iter_mut().enumerate().take(hi + 1).skip(lo) {
+            *r += c * beam[k.abs_diff(p)];
+        }
+        // The mirror component at -nu_p reaches k >= 0 when p <= half.
+        for (k, r) in restored
+            .iter_mut()
+            .enumerate()
+            .take((half + 1).saturating_sub(p).min(n))
+        {
+            *r += c.conj() * beam[k + p];
+        }
+    }
+    progress.advance(1);
+
+    let mut components: Vec<CleanComponent> = bins
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| **c != Complex64::ZERO)
+        .map(|(p, c)| CleanComponent {
+            freq_cpd: grid.freq_cpd(p),
+            amplitude: 2.0 * c.norm(),
+            phase_rad: wrap_phase(c.arg()),
+        })
+        .collect();
+    components.sort_by(|a, b| b.amplitude.total_cmp(&a.amplitude));
+
+    let power = |v: &[Complex64]| v.iter().map(|z| z.norm_sqr()).collect::<Vec<f64>>();
+    Ok(CleanResult {
+        grid,
+        dirty_power: power(&dirty),
+        clean_power: power(&restored),
+        residual_power: power(&residual),
+        window: ComplexSpectrum {
+            grid: wgrid,
+            values: w,
+            t_ref_days: prep.t_ref_days,
+        },
+        components,
+        beam_sigma_cpd,
+        iterations,
+        stop_reason,
+        t_ref_days: prep.t_ref_days,
+        t_mid_rel_days,
+    })
+}
+
+/// Gaussian `exp(-nu^2 / (2 sigma^2))` fitted to `|W|` on its main lobe above half maximum: least
+/// squares of `ln |W|` against `-nu^2/(2 sigma^2)` (a line through the origin, since W(0) = 1), so an
+/// exact Gaussian lobe is recovered exactly whatever the grid step.
+fn fit_beam(w: &[Complex64], df: f64) -> Result<f64, SpectraError> {
+    let (mut sxx, mut sxy) = (0.0, 0.0);
+    let mut prev = 1.0;
+    for (k, v) in w.iter().enumerate().skip(1) {
+        let a = v.norm();
+        // The lobe ends at half maximum or where |W| stops falling; keep at least the first sample.
+        if k > 1 && (a < 0.5 || a >= prev) {
+            break;
+        }
+        if !(a > 0.0 && a < 1.0) {
+            break;
+        }
+        let x = -0.5 * (k as f64 * df).powi(2);
+        sxx += x * x;
+        sxy += x * a.ln();
+        prev = a;
+    }
+    // sxy / sxx estimates 1/sigma^2.
+    if !(sxx > 0.0 && sxy > 0.0) {
+        return Err(SpectraError::InvalidParameter {
+            name: "df_cpd",
+            value: df,
+            reason: "the grid does not resolve the main lobe of the spectral window",
+        });
+    }
+    Ok((sxx / sxy).sqrt())
+}

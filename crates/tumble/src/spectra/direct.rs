@@ -1,0 +1,473 @@
+//! The dirty spectrum and the spectral window of Roberts, Lehar & Dreher (1987, AJ 93, 968), by
+//! direct summation or by the non-uniform FFT of [`super::nufft`]:
+//!
+//! `D(nu) = (1/N) sum_r y_r exp(-2 pi i nu tau_r)`, `y` mean-subtracted, and
+//! `W(nu) = (1/N) sum_r exp(-2 pi i nu tau_r)`,
+//!
+//! with `tau_r = t_r - t_ref` and `t_ref` the first time of the series (so that JD-sized times lose
+//! no digits; phases refer to `t_ref`, reported as `t_ref_days`). Both are Hermitian,
+//! `D(-nu) = D*(nu)`: negative frequencies are taken from the mirrored non-negative ones.
+//!
+//! The direct sum avoids one `sin_cos` per term: along the uniform grid the phasor of point r is
+//! advanced by the fixed step `exp(-2 pi i df tau_r)`, and re-seeded exactly (`sin_cos` of the
+//! argument reduced to one turn) every [`SEED_EVERY`] frequencies so rounding cannot accumulate.
+//! Each complex multiply by a rounded unit step adds at most ~2 eps of relative error, so a block
+//! ends within `~2 SEED_EVERY eps` ≈ 2.3e-13 (relative, per term) of the exact phasor.
+
+use num_complex::Complex64;
+use rayon::prelude::*;
+
+use super::{FreqGrid, SpectraError, nufft};
+use crate::timeseries::TimeSeries;
+
+/// Frequencies between exact re-seeds of the phasor recurrence (and the unit of parallel work).
+/// Longer blocks amortise the seeding `sin_cos` (one per point per block, ~80 terms' worth of
+/// time) but let the recurrence error grow linearly; 512 keeps the seeds below ~15% of the time
+/// and the recurrence error below ~2.3e-13.
+pub const SEED_EVERY: usize = 512;
+
+/// Points per lane row: the widest vector (AVX-512, 8 f64); narrower units take it as 2 or 4
+/// vectors.
+const LANES: usize = 8;
+
+/// Largest grid accepted (frequencies): beyond this a spectrum of 16-byte values needs more than
+/// 4 GiB, which is a mistake in the grid, not a request.
+pub const MAX_GRID_LEN: usize = 1 << 28;
+
+/// Below this requested relative accuracy the fast path cannot deliver (the Gaussian spreading
+/// kernel is capped at 2 x 16 + 1 grid points and the FFT rounding, amplified ~e^4 by the
+/// deconvolution, sits near 1e-13 of sum |q|), so [`SumMethod::Fast`] falls back to the direct
+/// sum.
+pub const FAST_MIN_REL_TOL: f64 = 1e-11;
+
+/// A complex spectrum on a uniform frequency grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ComplexSpectrum {
+    pub grid: FreqGrid,
+    pub values: Vec<Complex64>,
+    /// Time origin of the phases (the first time of the series), days.
+    pub t_ref_days: f64,
+}
+
+impl ComplexSpectrum {
+    /// `|v|^2` at every frequency.
+    pub fn power(&self) -> Vec<f64> {
+        self.values.iter().map(|v| v.norm_sqr()).collect()
+    }
+
+    /// `2 |v|`: for the dirty spectrum, the amplitude (mag) of an isolated sinusoid at that
+    /// frequency.
+    pub fn amplitude(&self) -> Vec<f64> {
+        self.values.iter().map(|v| 2.0 * v.norm()).collect()
+    }
+}
+
+/// How the Fourier sums are evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum SumMethod {
+    /// Direct summation (phasor recurrence with exact re-seeding), O(N Nf), accurate to ~1e-12.
+    #[default]
+    Direct,
+    /// Non-uniform FFT, O(N + Nf log Nf), with error bound `rel_tol` relative to the largest
+    /// `|value|` on the grid (the derived bound of `spectra/nufft.rs`, checked after the transform;
+    /// measured errors are 100-1000x below it). `rel_tol` below [`FAST_MIN_REL_TOL`], or a grid
+    /// whose values are too small for the kernel to reach that bound, falls back to
+    /// [`SumMethod::Direct`].
+    Fast { rel_tol: f64 },
+}
+
+impl SumMethod {
+    /// Error unless the parameters are usable.
+    pub fn validate(&self) -> Result<(), SpectraError> {
+        match *self {
+            SumMethod::Direct => Ok(()),
+            SumMethod::Fast { rel_tol } => {
+                if rel_tol.is_finite() && rel_tol > 0.0 && rel_tol < 1.0 {
+                    Ok(())
+                } else {
+                    Err(SpectraError::InvalidParameter {
+                        name: "rel_tol",
+                        value: rel_tol,
+                        reason: "must be in (0, 1)",
+                    })
+                }
+            }
+        }
+    }
+}
+
+/// The dirty spectrum `D(nu)` of Roberts et al. (1987) on `grid` (any sign of frequency).
+pub fn dirty_spectrum(
+    series: &TimeSeries,
+    grid: &FreqGrid,
+    method: SumMethod,
+) -> Result<ComplexSpectrum, SpectraError> {
+    let prep = Prepared::new(series, "the dirty spectrum")?;
+    let weights = prep.centred_weights(series);
+    spectrum(&prep, &weights, grid, method)
+}
+
+/// The spectral window `W(nu)` of Roberts et al. (1987) on `grid` (any sign of frequency).
+pub fn spectral_window(
+    series: &TimeSeries,
+    grid: &FreqGrid,
+    method: SumMethod,
+) -> Result<ComplexSpectrum, SpectraError> {
+    let prep = Prepared::new(series, "the spectral window")?;
+    let weights = vec![1.0 / series.len() as f64; series.len()];
+    spectrum(&prep, &weights, grid, method)
+}
+
+/// Times relative to the first one, after validation.
+pub(crate) struct Prepared {
+    pub tau_days: Vec<f64>,
+    pub t_ref_days: f64,
+}
+
+impl Prepared {
+    pub(crate) fn new(
+        series: &TimeSeries,
+        operation: &'static str,
+    ) -> Result<Prepared, SpectraError> {
+        series.require(operation, 2)?;
+        let t_ref_days = series.t_days()[0];
+        let tau_days = series.t_days().iter().map(|t| t - t_ref_days).collect();
+        Ok(Prepared {
+            tau_days,
+            t_ref_days,
+        })
+    }
+
+    /// `(y_r - mean)/N`.
+    pub(crate) fn centred_weights(&self, series: &TimeSeries) -> Vec<f64> {
+        let n = series.len() as f64;
+        let mean = series.mag().iter().sum::<f64>() / n;
+        series.mag().iter().map(|m| (m - mean) / n).collect()
+    }
+}
+
+fn spectrum(
+    prep: &Prepared,
+    weights: &[f64],
+    grid: &FreqGrid,
+    method: SumMethod,
+) -> Result<ComplexSpectrum, SpectraError> {
+    method.validate()?;
+    check_grid(grid)?;
+    let values = hermitian_sum(&prep.tau_days, weights, grid, method);
+    Ok(ComplexSpectrum {
+        grid: *grid,
+        values,
+        t_ref_days: prep.t_ref_days,
+    })
+}
+
+/// Error for grids too large to allocate (see [`MAX_GRID_LEN`]).
+pub(crate) fn check_grid(grid: &FreqGrid) -> Result<(), SpectraError> {
+    if grid.n > MAX_GRID_LEN {
+        return Err(SpectraError::InvalidGrid {
+            reason: format!("{} frequencies exceed the limit of {MAX_GRID_LEN}", grid.n),
+        });
+    }
+    Ok(())
+}
+
+/// `sum_r q_r exp(-2 pi i nu_k tau_r)` for real weights `q` on any grid: the non-negative part
+/// directly, the negative part as the conjugate of the mirrored frequencies (reusing the
+/// non-negative values when the mirrored grid falls on them, as for a symmetric grid).
+pub(crate) fn hermitian_sum(
+    tau: &[f64],
+    q: &[f64],
+    grid: &FreqGrid,
+    method: SumMethod,
+) -> Vec<Complex64> {
+    // Number of negative frequencies.
+    let mut k_neg = if grid.f0_cpd < 0.0 {
+        ((-grid.f0_cpd / grid.df_cpd).ceil() as usize).min(grid.n)
+    } else {
+        0
+    };
+    while k_neg < grid.n && grid.freq_cpd(k_neg) < 0.0 {
+        k_neg += 1;
+    }
+    while k_neg > 0 && grid.freq_cpd(k_neg - 1) >= 0.0 {
+        k_neg -= 1;
+    }
+    let mut out = vec![Complex64::ZERO; grid.n];
+    let n_pos = grid.n - k_neg;
+    let pos = (n_pos > 0).then(|| {
+        let g = FreqGrid {
+            f0_cpd: grid.freq_cpd(k_neg),
+            df_cpd: grid.df_cpd,
+            n: n_pos,
+        };
+        (g, uniform_sum(tau, q, &g, method))
+    });
+    if k_neg > 0 {
+        // Mirrored negative part, ascending: m_j = -nu_{k_neg-1-j}.
+        let m0 = -grid.freq_cpd(k_neg - 1);
+        // Frequencies agree to the rounding of `f0 + k df`.
+        let slack = 64.0 * f64::EPSILON * grid.f0_cpd.abs().max(grid.fmax_cpd().abs());
+        let reuse = pos.as_ref().and_then(|(g, v)| {
+            let i0 = ((m0 - g.f0_cpd) / g.df_cpd).round();
+            (i0 >= 0.0
+                && (i0 as usize) + k_neg <= g.n
+                && (g.freq_cpd(i0 as usize) - m0).abs() <= slack)
+                .then(|| v[i0 as usize..i0 as usize + k_neg].to_vec())
+        });
+        let mirror = reuse.unwrap_or_else(|| {
+            let g = FreqGrid {
+                f0_cpd: m0,
+                df_cpd: grid.df_cpd,
+                n: k_neg,
+            };
+            uniform_sum(tau, q, &g, method)
+        });
+        for (k, o) in out[..k_neg].iter_mut().enumerate() {
+            *o = mirror[k_neg - 1 - k].conj();
+        }
+    }
+    if let Some((_, v)) = pos {
+        out[k_neg..].copy_from_slice(&v);
+    }
+    out
+}
+
+/// The sum on a uniform grid by the requested method.
+pub(crate) fn uniform_sum(
+    tau: &[f64],
+    q: &[f64],
+    grid: &FreqGrid,
+    method: SumMethod,
+) -> Vec<Complex64> {
+    match method {
+        SumMethod::Fast { rel_tol } if rel_tol >= FAST_MIN_REL_TOL => {
+            nufft::uniform_sum(tau, q, grid, rel_tol).unwrap_or_else(|| direct_sum(tau, q, grid))
+        }
+        _ => direct_sum(tau, q, grid),
+    }
+}
+
+/// `(sin, cos)` of `2 pi x` for `x` in turns, reduced to `[-1/2, 1/2]` first (exactly: `x - round(x)`
+/// has no rounding), so that large arguments keep their digits.
+#[inline]
+pub(crate) fn sin_cos_turns(x_turns: f64) -> (f64, f64) {
+    (std::f64::consts::TAU * (x_turns - x_turns.round())).sin_cos()
+}
+
+/// Direct sum `sum_r q_r exp(-2 pi i nu_k tau_r)` on a uniform grid.
+///
+/// Work is split into blocks of [`SEED_EVERY`] frequencies (in parallel); within a block, groups of
+/// [`GROUP`] points keep their phasors in registers while the frequencies sweep, adding into
+/// lane-wide partial sums per frequency (no horizontal reduction in the hot loop, so it vectorises
+/// without reassociation), reduced once per block.
+pub(crate) fn direct_sum(tau: &[f64], q: &[f64], grid: &FreqGrid) -> Vec<Complex64> {
+    direct_sum_with(tau, q, grid, select_kernel())
+}
+
+fn direct_sum_with(tau: &[f64], q: &[f64], grid: &FreqGrid, kernel: Kernel) -> Vec<Complex64> {
+    debug_assert_eq!(tau.len(), q.len());
+    // Padded to whole groups with zero weights (zero phasors contribute nothing).
+    let np = tau.len().div_ceil(GROUP) * GROUP;
+    let mut tau_p = tau.to_vec();
+    tau_p.resize(np, 0.0);
+    let mut q_p = q.to_vec();
+    q_p.resize(np, 0.0);
+    let steps: Vec<Phasors> = tau_p
+        .chunks_exact(GROUP)
+        .map(|t| {
+            let mut p = Phasors::default();
+            for (i, &t) in t.iter().enumerate() {
+                let (s, c) = sin_cos_turns(grid.df_cpd * t);
+                p.re[i / LANES][i % LANES] = c;
+                p.im[i / LANES][i % LANES] = -s;
+            }
+            p
+        })
+        .collect();
+    let mut out = vec![Complex64::ZERO; grid.n];
+    out.par_chunks_mut(SEED_EVERY)
+        .enumerate()
+        .for_each(|(b, block)| {
+            let f_start = grid.freq_cpd(b * SEED_EVERY);
+            let mut part_re = vec![[0.0; LANES]; block.len()];
+            let mut part_im = vec![[0.0; LANES]; block.len()];
+            for (g, step) in steps.iter().enumerate() {
+                let mut c = Phasors::default();
+                for i in 0..GROUP {
+                    let r = g * GROUP + i;
+                    let (s, co) = sin_cos_turns(f_start * tau_p[r]);
+                    c.re[i / LANES][i % LANES] = q_p[r] * co;
+                    c.im[i / LANES][i % LANES] = -q_p[r] * s;
+                }
+                kernel(&c, step, &mut part_re, &mut part_im);
+            }
+            for ((o, pr), pi) in block.iter_mut().zip(&part_re).zip(&part_im) {
+                *o = Complex64::new(pr.iter().sum(), pi.iter().sum());
+            }
+        });
+    out
+}
+
+/// Lane rows of one group of points.
+const ROWS: usize = 2;
+/// Points per group: two rows of [`LANES`] keep 8 vector registers of state (phasor and step, re
+/// and im) and halve the partial-sum traffic per term against one row.
+const GROUP: usize = ROWS * LANES;
+
+#[derive(Clone, Copy, Default)]
+struct Phasors {
+    re: [[f64; LANES]; ROWS],
+    im: [[f64; LANES]; ROWS],
+}
+
+type Kernel = fn(&Phasors, &Phasors, &mut [[f64; LANES]], &mut [[f64; LANES]]);
+
+/// The widest kernel this CPU runs. FMA changes the last bits of the result (not its accuracy).
+fn select_kernel() -> Kernel {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f")
+            && std::arch::is_x86_feature_detected!("fma")
+        {
+            return kernel_avx512;
+        }
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            return kernel_avx2;
+        }
+    }
+    kernel_generic::<false>
+}
+
+#[cfg(target_arch = "x86_64")]
+fn kernel_avx512(
+    c: &Phasors,
+    s: &Phasors,
+    part_re: &mut [[f64; LANES]],
+    part_im: &mut [[f64; LANES]],
+) {
+    #[target_feature(enable = "avx512f,fma")]
+    fn inner(c: &Phasors, s: &Phasors, part_re: &mut [[f64; LANES]], part_im: &mut [[f64; LANES]]) {
+        kernel_generic::<true>(c, s, part_re, part_im);
+    }
+    // SAFETY: selected by `select_kernel` only when the CPU reports avx512f and fma.
+    unsafe { inner(c, s, part_re, part_im) }
+}
+
+#[cfg(target_arch = "x86_64")]
+fn kernel_avx2(
+    c: &Phasors,
+    s: &Phasors,
+    part_re: &mut [[f64; LANES]],
+    part_im: &mut [[f64; LANES]],
+) {
+    #[target_feature(enable = "avx2,fma")]
+    fn inner(c: &Phasors, s: &Phasors, part_re: &mut [[f64; LANES]], part_im: &mut [[f64; LANES]]) {
+        kernel_generic::<true>(c, s, part_re, part_im);
+    }
+    // SAFETY: selected by `select_kernel` only when the CPU reports avx2 and fma.
+    unsafe { inner(c, s, part_re, part_im) }
+}
+
+/// For each frequency of the block: add the group's phasors into the lane-wide partial sums, then
+/// advance each phasor by its step.
+#[inline(always)]
+fn kernel_generic<const FMA: bool>(
+    c: &Phasors,
+    s: &Phasors,
+    part_re: &mut [[f64; LANES]],
+    part_im: &mut [[f64; LANES]],
+) {
+    let mul_sub = |a: f64, b: f64, c: f64, d: f64| {
+        if FMA {
+            a.mul_add(b, -(c * d))
+        } else {
+            a * b - c * d
+        }
+    };
+    let mul_add = |a: f64, b: f64, c: f64, d: f64| {
+        if FMA {
+            a.mul_add(b, c * d)
+        } else {
+            a * b + c * d
+        }
+    };
+    let (mut cr, mut ci) = (c.re, c.im);
+    let (sr, si) = (s.re, s.im);
+    for (pr, pi) in part_re.iter_mut().zip(part_im.iter_mut()) {
+        for l in 0..LANES {
+            pr[l] += cr[0][l] + cr[1][l];
+            pi[l] += ci[0][l] + ci[1][l];
+        }
+        for g in 0..ROWS {
+            for l in 0..LANES {
+                let (x, y) = (cr[g][l], ci[g][l]);
+                cr[g][l] = mul_sub(x, sr[g][l], y, si[g][l]);
+                ci[g][l] = mul_add(x, si[g][l], y, sr[g][l]);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every kernel this CPU can run (the dispatcher picks only one) against one `sin_cos` per term.
+    #[test]
+    fn all_kernels_match_the_naive_sum() {
+        let n = 237;
+        // A deterministic scatter of times over 40 d and weights in [-1, 1].
+        let tau: Vec<f64> = (0..n)
+            .map(|r| 40.0 * ((r as f64 * 0.618_033_988_75).fract()))
+            .collect();
+        let q: Vec<f64> = (0..n)
+            .map(|r| ((r * 7919) % 201) as f64 / 100.0 - 1.0)
+            .collect();
+        let grid = FreqGrid::new(0.013, 0.0025, 3 * SEED_EVERY + 17).unwrap();
+        let naive: Vec<Complex64> = grid
+            .freqs_cpd()
+            .iter()
+            .map(|&f| {
+                tau.iter()
+                    .zip(&q)
+                    .map(|(&t, &w)| {
+                        let (s, c) = (std::f64::consts::TAU * f * t).sin_cos();
+                        Complex64::new(w * c, -w * s)
+                    })
+                    .sum()
+            })
+            .collect();
+        let mut kernels: Vec<(&str, Kernel)> = vec![("generic", kernel_generic::<false>)];
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma")
+            {
+                kernels.push(("avx2", kernel_avx2));
+            }
+            if std::arch::is_x86_feature_detected!("avx512f")
+                && std::arch::is_x86_feature_detected!("fma")
+            {
+                kernels.push(("avx512", kernel_avx512));
+            }
+        }
+        // Per unit of sum |q|: argument rounding ~4 eps |nu tau| turns in each sum, plus <= 2 eps per
+        // recurrence step over a block (doubled), as in tests/spectra_direct.rs.
+        let l1: f64 = q.iter().map(|v| v.abs()).sum();
+        let tol = l1
+            * f64::EPSILON
+            * (2.0 * std::f64::consts::TAU * 4.0 * grid.fmax_cpd() * 40.0
+                + 4.0 * SEED_EVERY as f64);
+        for (name, k) in kernels {
+            let got = direct_sum_with(&tau, &q, &grid, k);
+            let err = got
+                .iter()
+                .zip(&naive)
+                .map(|(a, b)| (a - b).norm())
+                .fold(0.0, f64::max);
+            assert!(err <= tol, "{name}: {err:e} > {tol:e}");
+        }
+    }
+}

@@ -1,0 +1,147 @@
+//! Power spectrum of evenly sampled data by real FFT (zero padding, optional Hann taper), normalised
+//! like the dirty spectrum: without taper, `power = |D(f_k)|^2` on the FFT grid `f_k = k / (M dt)`.
+
+use num_complex::Complex64;
+use realfft::RealFftPlanner;
+
+use super::{FreqGrid, SpectraError};
+use crate::timeseries::TimeSeries;
+
+/// Taper applied before the transform.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Taper {
+    #[default]
+    None,
+    /// `w_j = sin^2(pi j / (N - 1))`, zero at both ends.
+    Hann,
+}
+
+/// Options of [`fft_power_spectrum`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FftOptions {
+    /// Transform length over the number of points, >= 1.
+    pub zero_pad_factor: usize,
+    pub taper: Taper,
+    /// Largest `|step - cadence| / cadence` accepted as even sampling.
+    pub cadence_rel_tol: f64,
+}
+
+/// Times written with 8 decimals (as the benchmark data) at a 5-minute cadence jitter by up to
+/// 1e-8 d / 3.5e-3 d ≈ 3e-6 of the step; 1e-5 accepts that, and the phase it ignores at the Nyquist
+/// frequency, `pi * 1e-5`, is far below any spectral feature.
+pub const DEFAULT_CADENCE_REL_TOL: f64 = 1e-5;
+
+impl Default for FftOptions {
+    fn default() -> Self {
+        FftOptions {
+            zero_pad_factor: 1,
+            taper: Taper::None,
+            cadence_rel_tol: DEFAULT_CADENCE_REL_TOL,
+        }
+    }
+}
+
+/// A real power spectrum on a uniform grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PowerSpectrum {
+    pub grid: FreqGrid,
+    /// `|X_k / sum w|^2` (`= |D(f_k)|^2` without taper).
+    pub power: Vec<f64>,
+    /// Amplitude (mag) of a sinusoid at that frequency: `2 |X_k| / sum w`, `|X_k| / sum w` at 0 and
+    /// at the Nyquist frequency (where the sinusoid and its mirror coincide).
+    pub amplitude: Vec<f64>,
+}
+
+/// The FFT power spectrum of an evenly sampled series (mean subtracted), `0..=` Nyquist.
+pub fn fft_power_spectrum(
+    series: &TimeSeries,
+    opts: &FftOptions,
+) -> Result<PowerSpectrum, SpectraError> {
+    if opts.zero_pad_factor == 0 {
+        return Err(SpectraError::InvalidParameter {
+            name: "zero_pad_factor",
+            value: 0.0,
+            reason: "must be at least 1",
+        });
+    }
+    if !(opts.cadence_rel_tol.is_finite()
+        && opts.cadence_rel_tol >= 0.0
+        && opts.cadence_rel_tol < 0.5)
+    {
+        return Err(SpectraError::InvalidParameter {
+            name: "cadence_rel_tol",
+            value: opts.cadence_rel_tol,
+            reason: "must be in [0, 0.5)",
+        });
+    }
+    // The Hann taper vanishes at both ends, so it needs an interior point.
+    let minimum = if opts.taper == Taper::Hann { 3 } else { 2 };
+    series.require("the FFT power spectrum", minimum)?;
+    let t = series.t_days();
+    let n = t.len();
+    // The median step names the offending step of a gapped series (the mean would blame the first);
+    // once every step is within tolerance of it, the mean step is the grid's cadence.
+    let mut steps: Vec<f64> = t.windows(2).map(|s| s[1] - s[0]).collect();
+    let (_, &mut median_days, _) = steps.select_nth_unstable_by(n / 2 - 1, f64::total_cmp);
+    let cadence_days = median_days;
+    for (i, s) in t.windows(2).enumerate() {
+        let step_days = s[1] - s[0];
+        if (step_days - cadence_days).abs() > opts.cadence_rel_tol * cadence_days {
+            return Err(SpectraError::UnevenSampling {
+                index: i + 1,
+                step_days,
+                cadence_days,
+                tolerance: opts.cadence_rel_tol,
+            });
+        }
+    }
+    let len = n
+        .checked_mul(opts.zero_pad_factor)
+        .ok_or(SpectraError::InvalidParameter {
+            name: "zero_pad_factor",
+            value: opts.zero_pad_factor as f64,
+            reason: "the padded length overflows",
+        })?;
+    let mean = series.mag().iter().sum::<f64>() / n as f64;
+    let taper = |j: usize| match opts.taper {
+        Taper::None => 1.0,
+        Taper::Hann => {
+            let s = (std::f64::consts::PI * j as f64 / (n - 1) as f64).sin();
+            s * s
+        }
+    };
+    let mut input = vec![0.0; len];
+    let mut wsum = 0.0;
+    for (j, (x, m)) in input.iter_mut().zip(series.mag()).enumerate() {
+        let w = taper(j);
+        wsum += w;
+        *x = w * (m - mean);
+    }
+    let fft = RealFftPlanner::<f64>::new().plan_fft_forward(len);
+    let mut spectrum = vec![Complex64::ZERO; len / 2 + 1];
+    fft.process(&mut input, &mut spectrum)
+        .expect("buffer lengths come from the plan");
+    let nyquist = (len % 2 == 0).then_some(len / 2);
+    let power = spectrum
+        .iter()
+        .map(|x| x.norm_sqr() / (wsum * wsum))
+        .collect();
+    let amplitude = spectrum
+        .iter()
+        .enumerate()
+        .map(|(k, x)| {
+            let one_sided = if k == 0 || Some(k) == nyquist {
+                1.0
+            } else {
+                2.0
+            };
+            one_sided * x.norm() / wsum
+        })
+        .collect();
+    let mean_step_days = series.span_days() / (n - 1) as f64;
+    Ok(PowerSpectrum {
+        grid: FreqGrid::new(0.0, 1.0 / (len as f64 * mean_step_days), len / 2 + 1)?,
+        power,
+        amplitude,
+    })
+}

@@ -1,0 +1,763 @@
+//! The generalised (floating-mean, weighted) Lomb-Scargle periodogram of Zechmeister & Kürster
+//! (2009, A&A 496, 577), with astropy's four normalisations and Baluev's (2008) false-alarm bound.
+//!
+//! # Definition
+//! With weights `w_i = (1/sigma_i^2) / sum(1/sigma^2)` (or `1/N` without errors), data
+//! `y_i` centred on their weighted mean (always with the floating mean, optionally without it) and
+//! `theta_i = 2 pi f (t_i - t_mid)`, every normalisation is built from six sums per frequency:
+//! `C = sum w cos`, `S = sum w sin`, `YC = sum w y cos`, `YS = sum w y sin`, `C2 = sum w cos 2theta`,
+//! `S2 = sum w sin 2theta`. With `CC = (1 + C2)/2 - C^2`, `SS = (1 - C2)/2 - S^2`,
+//! `CS = S2/2 - C S` (the `C^2`, `S^2`, `C S` terms only with the floating mean) the reduction of
+//! chi^2 by the best sinusoid is `P = (SS YC^2 + CC YS^2 - 2 CS YC YS) / (CC SS - CS^2)`, and with
+//! `YY = sum w y^2`:
+//! - `Standard`: `P / YY = 1 - chi2 / chi2_ref`, in `[0, 1]`;
+//! - `Model`: `P / (YY - P) = chi2_ref / chi2 - 1`;
+//! - `Log`: `-ln(1 - P / YY)`;
+//! - `Psd`: `P / 2 * sum(1/sigma^2)` (`sum = N` without errors), as astropy's "psd".
+//!
+//! These are the definitions of astropy's `LombScargle` (`fit_mean`, `center_data`), against
+//! which the tests check committed values. Times enter only as differences, so the series is
+//! centred on its mid-time, which halves the phase arguments and their rounding.
+//!
+//! # Methods
+//! - [`LsMethod::Direct`]: exact sums. For each point the phasor `exp(2 pi i f_k t)` is advanced
+//!   along the uniform grid by one complex multiplication per step, and re-seeded from `sin_cos`
+//!   every [`RESEED_STEPS`] steps, so the recurrence error stays below `RESEED_STEPS * eps` of the
+//!   sums. Frequency blocks run in parallel (rayon); points are processed in cache-sized blocks with
+//!   several independent accumulators so the compiler vectorises (AVX2/AVX-512 when the CPU has it).
+//! - [`LsMethod::Fast`]: the same six sums by a non-uniform FFT of type 1 written here
+//!   (Gaussian gridding with the fast exponential factorisation of Greengard & Lee 2004, SIAM Rev.
+//!   46, 443, oversampling 2): one transform for `C, S` and `YC, YS` (shared kernel), one at the
+//!   doubled phase for `C2, S2`. The spreading half-width follows from the requested `rel_tol`
+//!   (see [`fast_half_width`]); the tests check the power against the direct sums.
+//!
+//! The false-alarm probability is Baluev's (2008, MNRAS 385, 1279, eq. 6) "alias-free" upper bound,
+//! as astropy's `method="baluev"`.
+
+use num_complex::Complex64;
+use rayon::prelude::*;
+
+use super::{FreqGrid, SpectraError};
+use crate::timeseries::TimeSeries;
+
+/// Normalisation of the power (astropy's names).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+pub enum LsNormalization {
+    /// `1 - chi2/chi2_ref`, in `[0, 1]`.
+    #[default]
+    Standard,
+    /// `chi2_ref/chi2 - 1`.
+    Model,
+    /// `-ln(chi2/chi2_ref)`.
+    Log,
+    /// Half the chi^2 reduction in units of the (unnormalised) weights: a power spectral density.
+    Psd,
+}
+
+/// How the sums are evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub enum LsMethod {
+    /// Exact sums (trig recurrence along the grid, re-seeded).
+    Direct,
+    /// Non-uniform FFT; `rel_tol` in `(0, 0.01]` is the target accuracy of the power relative to the
+    /// largest power of the periodogram.
+    Fast { rel_tol: f64 },
+}
+
+/// Options of [`lomb_scargle`].
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct LombScargleOptions {
+    /// Fit a constant with the sinusoid at every frequency (generalised LS). Default true.
+    pub floating_mean: bool,
+    /// Weight by `1/mag_err^2` when the series has errors. Default true.
+    pub use_errors: bool,
+    /// Subtract the weighted mean before fitting when `floating_mean` is false (astropy's
+    /// `center_data`; irrelevant with the floating mean). Default true. Not in the original
+    /// contract: added so that all of astropy's variants can be reproduced.
+    pub center_data: bool,
+    pub normalization: LsNormalization,
+    pub method: LsMethod,
+}
+
+impl Default for LombScargleOptions {
+    fn default() -> Self {
+        LombScargleOptions {
+            floating_mean: true,
+            use_errors: true,
+            center_data: true,
+            normalization: LsNormalization::Standard,
+            method: LsMethod::Direct,
+        }
+    }
+}
+
+/// A periodogram on a uniform grid.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Periodogram {
+    pub grid: FreqGrid,
+    pub power: Vec<f64>,
+}
+
+/// Steps of the phasor recurrence between exact re-seeds. The phase error of one step is a few
+/// eps (rounding of the step phasor and of the product), so after 512 steps the phasors are good to
+/// ~1e-13, far below what the tests resolve, while the `sin_cos` re-seeds cost 1/512 of the pairs.
+pub const RESEED_STEPS: usize = 512;
+
+/// Points per block of the direct sums: the block's state (8 arrays of 512 doubles, 32 kB) stays
+/// in L1/L2 while the block sweeps its frequencies.
+const POINT_BLOCK: usize = 512;
+
+/// Independent accumulator lanes of the direct kernel (two AVX2 or one AVX-512 register).
+const LANES: usize = 8;
+
+/// The six sums at one frequency: `[C, S, YC, YS, C2, S2]`.
+type Sums = [f64; 6];
+
+/// Data prepared once per periodogram.
+struct Prepared {
+    /// Times minus the mid-time, days.
+    t_days: Vec<f64>,
+    /// Normalised weights (sum 1).
+    w: Vec<f64>,
+    /// `w * y` with y centred when the options ask for it.
+    wy: Vec<f64>,
+    /// `sum w y^2` (the reference chi^2 per unit weight).
+    yy: f64,
+    /// `sum 1/sigma^2` (N without errors), for the PSD normalisation.
+    w_total: f64,
+    floating_mean: bool,
+}
+
+fn prepare(series: &TimeSeries, opts: &LombScargleOptions) -> Result<Prepared, SpectraError> {
+    // Three parameters with the floating mean (mean, cos, sin), two without.
+    let minimum = if opts.floating_mean { 3 } else { 2 };
+    series.require("the Lomb-Scargle periodogram", minimum)?;
+    let t = series.t_days();
+    let t_mid = 0.5 * (t[0] + t[t.len() - 1]);
+    let raw_w: Vec<f64> = match (opts.use_errors, series.mag_err()) {
+        (true, Some(err)) => err.iter().map(|e| 1.0 / (e * e)).collect(),
+        _ => vec![1.0; series.len()],
+    };
+    let w_total: f64 = raw_w.iter().sum();
+    if !(w_total.is_finite() && w_total > 0.0) {
+        return Err(SpectraError::InvalidParameter {
+            name: "sum of weights 1/mag_err^2",
+            value: w_total,
+            reason: "must be positive and finite (errors too small or too large)",
+        });
+    }
+    let w: Vec<f64> = raw_w.iter().map(|x| x / w_total).collect();
+    let y = series.mag();
+    let y_mean = if opts.floating_mean || opts.center_data {
+        w.iter().zip(y).map(|(w, y)| w * y).sum::<f64>()
+    } else {
+        0.0
+    };
+    let wy: Vec<f64> = w.iter().zip(y).map(|(w, y)| w * (y - y_mean)).collect();
+    let yy: f64 = w
+        .iter()
+        .zip(y)
+        .map(|(w, y)| w * (y - y_mean) * (y - y_mean))
+        .sum();
+    // Relative to the data scale: constant data leave only rounding in yy.
+    let scale: f64 = w.iter().zip(y).map(|(w, y)| w * y * y).sum();
+    if !(yy > 1e-24 * scale && yy > 0.0) {
+        return Err(SpectraError::InvalidParameter {
+            name: "weighted variance of mag",
+            value: yy,
+            reason: "the magnitudes are constant: the periodogram is undefined",
+        });
+    }
+    Ok(Prepared {
+        t_days: t.iter().map(|t| t - t_mid).collect(),
+        w,
+        wy,
+        yy,
+        w_total,
+        floating_mean: opts.floating_mean,
+    })
+}
+
+fn check_grid(grid: &FreqGrid) -> Result<(), SpectraError> {
+    // The fields are public: re-validate.
+    FreqGrid::new(grid.f0_cpd, grid.df_cpd, grid.n).map(|_| ())
+}
+
+/// The generalised Lomb-Scargle periodogram of `series` on `grid`.
+///
+/// Errors: too few points (3 with the floating mean, else 2) or no time span, constant
+/// magnitudes, an invalid grid, or `rel_tol` outside `(0, 0.01]`.
+pub fn lomb_scargle(
+    series: &TimeSeries,
+    grid: &FreqGrid,
+    opts: &LombScargleOptions,
+) -> Result<Periodogram, SpectraError> {
+    check_grid(grid)?;
+    if let LsMethod::Fast { rel_tol } = opts.method {
+        if !(rel_tol.is_finite() && rel_tol > 0.0 && rel_tol <= 0.01) {
+            return Err(SpectraError::InvalidParameter {
+                name: "rel_tol",
+                value: rel_tol,
+                reason: "the fast path needs a relative tolerance in (0, 0.01]",
+            });
+        }
+    }
+    let prep = prepare(series, opts)?;
+    let sums = match opts.method {
+        LsMethod::Direct => direct_sums(&prep, grid),
+        LsMethod::Fast { rel_tol } => fast_sums(&prep, grid, rel_tol),
+    };
+    let power = sums
+        .iter()
+        .map(|s| {
+            normalise(
+                chi2_reduction(s, prep.floating_mean),
+                &prep,
+                opts.normalization,
+            )
+        })
+        .collect();
+    Ok(Periodogram { grid: *grid, power })
+}
+
+/// `P`, the weighted chi^2 reduction by the best sinusoid (per unit total weight).
+fn chi2_reduction(s: &Sums, floating_mean: bool) -> f64 {
+    let [c, sn, yc, ys, c2, s2] = *s;
+    let (mut cc, mut ss, mut cs) = (0.5 * (1.0 + c2), 0.5 * (1.0 - c2), 0.5 * s2);
+    if floating_mean {
+        cc -= c * c;
+        ss -= sn * sn;
+        cs -= c * sn;
+    }
+    let det = cc * ss - cs * cs;
+    let trace = cc + ss;
+    // A (nearly) singular normal matrix (f = 0, or the Nyquist frequency of even sampling where
+    // the sine column vanishes): fit along the remaining direction only. The threshold is far above
+    // the rounding of det (a few eps * trace^2) and far below any well-posed grid point.
+    if det > 1e-10 * trace * trace {
+        ((ss * yc * yc + cc * ys * ys - 2.0 * cs * yc * ys) / det).max(0.0)
+    } else if trace > 0.0 {
+        // Rank one: M = trace u u^T with u the unit column of the larger diagonal element.
+        let (a, b) = if cc >= ss { (cc, cs) } else { (cs, ss) };
+        let norm = (a * a + b * b).sqrt();
+        if norm == 0.0 {
+            return 0.0;
+        }
+        let proj = (a * yc + b * ys) / norm;
+        proj * proj / trace
+    } else {
+        0.0
+    }
+}
+
+fn normalise(p: f64, prep: &Prepared, normalization: LsNormalization) -> f64 {
+    // Rounding can push p a hair above yy at a perfect fit.
+    let z = (p / prep.yy).min(1.0);
+    match normalization {
+        LsNormalization::Standard => z,
+        LsNormalization::Model => p / (prep.yy - p).max(0.0),
+        LsNormalization::Log => -(-z).ln_1p(),
+        LsNormalization::Psd => 0.5 * p * prep.w_total,
+    }
+}
+
+/// `(sin, cos)` of `2 pi x` for x in cycles: the whole cycles are removed first (exactly), so the
+/// argument of `sin_cos` is at most pi in magnitude.
+#[inline]
+fn sin_cos_cycles(x: f64) -> (f64, f64) {
+    let r = x - x.round();
+    (std::f64::consts::TAU * r).sin_cos()
+}
+
+// ---------------------------------------------------------------------------------------------
+// Direct sums
+// ---------------------------------------------------------------------------------------------
+
+fn direct_sums(prep: &Prepared, grid: &FreqGrid) -> Vec<Sums> {
+    let n_pad = prep.t_days.len().div_ceil(LANES) * LANES;
+    // Padding points carry zero weight, so they add nothing to any sum.
+    let pad = |v: &[f64]| {
+        let mut out = v.to_vec();
+        out.resize(n_pad, 0.0);
+        out
+    };
+    let t = pad(&prep.t_days);
+    let w = pad(&prep.w);
+    let wy = pad(&prep.wy);
+    let (sd, cd): (Vec<f64>, Vec<f64>) = t.iter().map(|&t| sin_cos_cycles(grid.df_cpd * t)).unzip();
+    let mut out = vec![[0.0; 6]; grid.n];
+    out.par_chunks_mut(RESEED_STEPS)
+        .enumerate()
+        .for_each(|(b, chunk)| {
+            let f_start = grid.freq_cpd(b * RESEED_STEPS);
+            let mut c = vec![0.0; POINT_BLOCK];
+            let mut s = vec![0.0; POINT_BLOCK];
+            for start in (0..n_pad).step_by(POINT_BLOCK) {
+                let end = (start + POINT_BLOCK).min(n_pad);
+                let len = end - start;
+                for (i, (c, s)) in c[..len].iter_mut().zip(&mut s[..len]).enumerate() {
+                    (*s, *c) = sin_cos_cycles(f_start * t[start + i]);
+                }
+                let block = Block {
+                    c: &mut c[..len],
+                    s: &mut s[..len],
+                    cd: &cd[start..end],
+                    sd: &sd[start..end],
+                    w: &w[start..end],
+                    wy: &wy[start..end],
+                };
+                run_kernel(block, chunk);
+            }
+            for o in chunk.iter_mut() {
+                o[4] -= 1.0; // sum w = 1: see `add_sums`
+            }
+        });
+    out
+}
+
+struct Block<'a> {
+    c: &'a mut [f64],
+    s: &'a mut [f64],
+    cd: &'a [f64],
+    sd: &'a [f64],
+    w: &'a [f64],
+    wy: &'a [f64],
+}
+
+fn run_kernel(block: Block<'_>, out: &mut [Sums]) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the CPU has the features the function is compiled for (checked above).
+            unsafe { kernel_avx512(block, out) };
+            return;
+        }
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: as above.
+            unsafe { kernel_avx2(block, out) };
+            return;
+        }
+    }
+    kernel_scalar(block, out);
+}
+
+/// Stores the per-lane accumulators `acc` (sums over lanes) into `o`: `[C, S, YC, YS, C2, S2]`
+/// from `[sum w c, sum w s, sum wy c, sum wy s, sum w c^2, sum w c s]`, except that `C2` lacks its
+/// `- sum w = -1` (subtracted once at the end): `cos 2theta = 2 c^2 - 1` uses `c^2 + s^2 = 1`, exact
+/// up to the phasors' magnitude drift (~RESEED_STEPS eps, as their phase).
+#[inline(always)]
+fn add_sums(o: &mut Sums, acc: [f64; 6]) {
+    o[0] += acc[0];
+    o[1] += acc[1];
+    o[2] += acc[2];
+    o[3] += acc[3];
+    o[4] += 2.0 * acc[4];
+    o[5] += 2.0 * acc[5];
+}
+
+/// The scalar kernel (non-x86 or old CPUs): as the SIMD ones, lanes unrolled by hand.
+fn kernel_scalar(block: Block<'_>, out: &mut [Sums]) {
+    let Block {
+        c,
+        s,
+        cd,
+        sd,
+        w,
+        wy,
+    } = block;
+    for o in out.iter_mut() {
+        let mut acc = [0.0f64; 6];
+        for i in 0..c.len() {
+            let (ci, si) = (c[i], s[i]);
+            let wc = w[i] * ci;
+            acc[0] += wc;
+            acc[1] += w[i] * si;
+            acc[2] += wy[i] * ci;
+            acc[3] += wy[i] * si;
+            acc[4] += wc * ci;
+            acc[5] += wc * si;
+            c[i] = ci * cd[i] - si * sd[i];
+            s[i] = si * cd[i] + ci * sd[i];
+        }
+        add_sums(o, acc);
+    }
+}
+
+/// The direct kernel on x86 SIMD vectors: adds the sums of one point block to consecutive
+/// frequencies `out` (two per pass over the points, halving the state loads and stores), and
+/// advances the phasors. Per point and frequency: 2 mul, 2 add, 4 FMA for the sums, 2 mul and
+/// 2 FMA for the rotation.
+macro_rules! simd_kernel {
+    ($name:ident, $feat:literal, $lanes:literal, $zero:ident, $load:ident, $store:ident,
+     $add:ident, $mul:ident, $fmadd:ident, $fmsub:ident) => {
+        #[cfg(target_arch = "x86_64")]
+        #[target_feature(enable = $feat)]
+        fn $name(block: Block<'_>, out: &mut [Sums]) {
+            use std::arch::x86_64::*;
+            let Block {
+                c,
+                s,
+                cd,
+                sd,
+                w,
+                wy,
+            } = block;
+            let n = c.len();
+            assert!(n % $lanes == 0 && [s.len(), cd.len(), sd.len(), w.len(), wy.len()] == [n; 5]);
+            let (pc, ps) = (c.as_mut_ptr(), s.as_mut_ptr());
+            let (pcd, psd, pw, pwy) = (cd.as_ptr(), sd.as_ptr(), w.as_ptr(), wy.as_ptr());
+            for pair in out.chunks_mut(2) {
+                let mut a = [$zero(); 12];
+                for i in (0..n).step_by($lanes) {
+                    // SAFETY: i + lanes <= n, the length of all six slices (asserted above).
+                    unsafe {
+                        let mut cv = $load(pc.add(i));
+                        let mut sv = $load(ps.add(i));
+                        let cdv = $load(pcd.add(i));
+                        let sdv = $load(psd.add(i));
+                        let wv = $load(pw.add(i));
+                        let wyv = $load(pwy.add(i));
+                        for f in 0..2 {
+                            let wc = $mul(wv, cv);
+                            a[6 * f] = $add(a[6 * f], wc);
+                            a[6 * f + 1] = $fmadd(wv, sv, a[6 * f + 1]);
+                            a[6 * f + 2] = $fmadd(wyv, cv, a[6 * f + 2]);
+                            a[6 * f + 3] = $fmadd(wyv, sv, a[6 * f + 3]);
+                            a[6 * f + 4] = $fmadd(wc, cv, a[6 * f + 4]);
+                            a[6 * f + 5] = $fmadd(wc, sv, a[6 * f + 5]);
+                            let nc = $fmsub(cv, cdv, $mul(sv, sdv));
+                            sv = $fmadd(sv, cdv, $mul(cv, sdv));
+                            cv = nc;
+                        }
+                        $store(pc.add(i), cv);
+                        $store(ps.add(i), sv);
+                    }
+                }
+                for (f, o) in pair.iter_mut().enumerate() {
+                    let mut acc = [0.0; 6];
+                    for (q, total) in acc.iter_mut().enumerate() {
+                        let mut lanes = [0.0f64; $lanes];
+                        // SAFETY: `lanes` holds exactly one vector.
+                        unsafe { $store(lanes.as_mut_ptr(), a[6 * f + q]) };
+                        *total = lanes.iter().sum();
+                    }
+                    add_sums(o, acc);
+                }
+            }
+        }
+    };
+}
+
+simd_kernel!(
+    kernel_avx512,
+    "avx512f",
+    8,
+    _mm512_setzero_pd,
+    _mm512_loadu_pd,
+    _mm512_storeu_pd,
+    _mm512_add_pd,
+    _mm512_mul_pd,
+    _mm512_fmadd_pd,
+    _mm512_fmsub_pd
+);
+simd_kernel!(
+    kernel_avx2,
+    "avx2,fma",
+    4,
+    _mm256_setzero_pd,
+    _mm256_loadu_pd,
+    _mm256_storeu_pd,
+    _mm256_add_pd,
+    _mm256_mul_pd,
+    _mm256_fmadd_pd,
+    _mm256_fmsub_pd
+);
+
+// ---------------------------------------------------------------------------------------------
+// Fast sums: type-1 NUFFT by Gaussian gridding
+// ---------------------------------------------------------------------------------------------
+
+/// Half-width (grid cells each side) of the Gaussian spreading kernel for a target relative
+/// accuracy `rel_tol` of the power. At oversampling 2 the gridding error of a sum is about
+/// `exp(-0.75 pi m)` times `sum |strength|` for half-width `m` (Greengard & Lee 2004, Table 1:
+/// 6 digits at m = 6, 12 at m = 12). The power at the noise floor is a ratio of sums that are
+/// ~`sqrt(N)` times smaller than `sum |strength|`, so two more digits (and one for safety) are asked
+/// of the sums than of the power; the test `fast_matches_direct_*` checks the result.
+pub fn fast_half_width(rel_tol: f64) -> usize {
+    let digits = -rel_tol.log10() + 3.0;
+    (digits.ceil() as usize).clamp(3, 15)
+}
+
+/// Gaussian gridding plan for `modes` output modes on an oversampled periodic grid.
+struct Gridder {
+    /// Fine-grid size (>= 2 modes, 5-smooth for the FFT).
+    mr: usize,
+    /// Half-width of the kernel in cells.
+    msp: usize,
+    /// Gaussian parameter: kernel `exp(-x^2 / (4 tau))`.
+    tau: f64,
+    /// Cell size, rad.
+    h: f64,
+    /// `exp(-(l h)^2 / (4 tau))` for `l = -msp+1 ..= msp` (index `l + msp - 1`).
+    e3: Vec<f64>,
+}
+
+fn smooth_size(min: usize) -> usize {
+    let mut n = min.max(8);
+    loop {
+        let mut m = n;
+        for p in [2, 3, 5] {
+            while m % p == 0 {
+                m /= p;
+            }
+        }
+        if m == 1 {
+            return n;
+        }
+        n += 1;
+    }
+}
+
+impl Gridder {
+    fn new(modes: usize, msp: usize) -> Gridder {
+        let mr = smooth_size(2 * modes);
+        let r = mr as f64 / modes as f64;
+        let m = modes as f64;
+        let tau = std::f64::consts::PI * msp as f64 / (m * m * r * (r - 0.5));
+        let h = std::f64::consts::TAU / mr as f64;
+        let e3 = (-(msp as i64) + 1..=msp as i64)
+            .map(|l| {
+                let x = l as f64 * h;
+                (-x * x / (4.0 * tau)).exp()
+            })
+            .collect();
+        Gridder {
+            mr,
+            msp,
+            tau,
+            h,
+            e3,
+        }
+    }
+
+    /// Kernel weights of a point at `x` in `[0, 2 pi)`: returns the first padded cell index and
+    /// fills `v` (length `2 msp`). Padded cell `q` is periodic cell `(q - msp) mod mr`.
+    #[inline]
+    fn weights(&self, x: f64, v: &mut [f64]) -> usize {
+        let m0 = ((x / self.h) as usize).min(self.mr - 1);
+        let delta = x - m0 as f64 * self.h;
+        let e1 = (-delta * delta / (4.0 * self.tau)).exp();
+        let e2 = (delta * self.h / (2.0 * self.tau)).exp();
+        // Factorised Gaussian (Greengard & Lee): exp(-(delta - l h)^2/4tau) = e1 e2^l e3(l).
+        let msp = self.msp;
+        let mut p = e1;
+        for l in 0..msp {
+            v[msp - 1 + l] = p * self.e3[msp - 1 + l];
+            p *= e2;
+        }
+        v[2 * msp - 1] = p * self.e3[2 * msp - 1];
+        let inv = 1.0 / e2;
+        let mut p = e1 * inv;
+        for l in 1..msp {
+            v[msp - 1 - l] = p * self.e3[msp - 1 - l];
+            p *= inv;
+        }
+        // Cells l = -msp+1 ..= msp around m0, padded by msp.
+        m0 + 1
+    }
+
+    /// Spreads the strengths of every point onto one padded grid per strength vector.
+    fn spread(&self, x: &[f64], strengths: &[&[Complex64]]) -> Vec<Vec<Complex64>> {
+        let width = 2 * self.msp;
+        let mut grids =
+            vec![vec![Complex64::new(0.0, 0.0); self.mr + 2 * self.msp + 1]; strengths.len()];
+        let mut v = vec![0.0; width];
+        for (j, &xj) in x.iter().enumerate() {
+            let q0 = self.weights(xj, &mut v);
+            for (g, st) in grids.iter_mut().zip(strengths) {
+                let c = st[j];
+                for (cell, &vl) in g[q0..q0 + width].iter_mut().zip(&v) {
+                    cell.re = c.re.mul_add(vl, cell.re);
+                    cell.im = c.im.mul_add(vl, cell.im);
+                }
+            }
+        }
+        grids
+    }
+
+    /// Folds a padded grid, transforms it, and returns `sum_j c_j exp(i m x_j)` for
+    /// `m = -kc .. modes - kc`.
+    fn finish(
+        &self,
+        padded: &[Complex64],
+        modes: usize,
+        kc: usize,
+        fft: &dyn rustfft::Fft<f64>,
+    ) -> Vec<Complex64> {
+        let mr = self.mr;
+        let mut buf = vec![Complex64::new(0.0, 0.0); mr];
+        for (q, &val) in padded.iter().enumerate() {
+            buf[(q + mr - self.msp) % mr] += val;
+        }
+        // Inverse direction: sum_p g_p exp(+2 pi i m p / mr).
+        fft.process(&mut buf);
+        // Trapezoid rule of the convolved density, deconvolved by the Gaussian's transform
+        // 2 sqrt(pi tau) exp(-m^2 tau): F(m) = sqrt(pi/tau)/mr exp(m^2 tau) sum_p g_p e^{i m xi_p}.
+        let scale = (std::f64::consts::PI / self.tau).sqrt() / mr as f64;
+        (0..modes)
+            .map(|k| {
+                let m = k as i64 - kc as i64;
+                let idx = m.rem_euclid(mr as i64) as usize;
+                buf[idx] * (scale * ((m * m) as f64 * self.tau).exp())
+            })
+            .collect()
+    }
+}
+
+fn fast_sums(prep: &Prepared, grid: &FreqGrid, rel_tol: f64) -> Vec<Sums> {
+    let modes = grid.n.max(2);
+    let kc = grid.n / 2;
+    let gridder = Gridder::new(modes, fast_half_width(rel_tol));
+    let f_c = grid.freq_cpd(kc);
+    let two_pi = std::f64::consts::TAU;
+    // x_j = 2 pi df t_j (mod 2 pi); strengths carry the phase of the central frequency.
+    let n = prep.t_days.len();
+    let mut x1 = Vec::with_capacity(n);
+    let mut x2 = Vec::with_capacity(n);
+    let mut a_w = Vec::with_capacity(n);
+    let mut a_wy = Vec::with_capacity(n);
+    let mut a_w2 = Vec::with_capacity(n);
+    for j in 0..n {
+        let t = prep.t_days[j];
+        let u = grid.df_cpd * t;
+        x1.push(two_pi * u.rem_euclid(1.0));
+        x2.push(two_pi * (2.0 * u).rem_euclid(1.0));
+        let (s, c) = sin_cos_cycles(f_c * t);
+        let e = Complex64::new(c, s);
+        a_w.push(e * prep.w[j]);
+        a_wy.push(e * prep.wy[j]);
+        a_w2.push(e * e * prep.w[j]);
+    }
+    let mut planner = rustfft::FftPlanner::<f64>::new();
+    let fft = planner.plan_fft_inverse(gridder.mr);
+    let ((g1, g2), g3) = rayon::join(
+        || {
+            let g = gridder.spread(&x1, &[&a_w, &a_wy]);
+            let (ga, gb) = rayon::join(
+                || gridder.finish(&g[0], modes, kc, fft.as_ref()),
+                || gridder.finish(&g[1], modes, kc, fft.as_ref()),
+            );
+            (ga, gb)
+        },
+        || {
+            let g = gridder.spread(&x2, &[&a_w2]);
+            gridder.finish(&g[0], modes, kc, fft.as_ref())
+        },
+    );
+    (0..grid.n)
+        .map(|k| [g1[k].re, g1[k].im, g2[k].re, g2[k].im, g3[k].re, g3[k].im])
+        .collect()
+}
+
+// ---------------------------------------------------------------------------------------------
+// False-alarm probability
+// ---------------------------------------------------------------------------------------------
+
+/// Baluev's (2008, eq. 6) alias-free upper bound on the probability that pure noise gives a peak
+/// of at least `power` anywhere in `[0, grid.fmax]`:
+/// `FAP = 1 - (1 - FAP_single(z)) exp(-tau(z))`, with `z` the power converted to the standard
+/// normalisation, `FAP_single = (1 - z)^((N - 3)/2)` and
+/// `tau = gamma(N - 1) W (1 - z)^((N - 4)/2) sqrt((N - 1) z / 2)`,
+/// `gamma(n) = sqrt(2/n) Gamma(n/2) / Gamma((n-1)/2)`, `W = fmax sqrt(4 pi var_w(t))` (the weighted
+/// variance of the times). These are astropy's `method="baluev"` formulas (dH = 1, dK = 3; without
+/// floating mean and without centring dH = 0, dK = 2). It is an upper bound, tight for small FAP.
+///
+/// Returns NaN when the series is unusable (see [`lomb_scargle`]) or `power` is not a valid power
+/// of the normalisation; results are clamped to `[0, 1]`.
+pub fn false_alarm_probability(
+    power: f64,
+    series: &TimeSeries,
+    grid: &FreqGrid,
+    opts: &LombScargleOptions,
+) -> f64 {
+    let Ok(prep) = prepare(series, opts) else {
+        return f64::NAN;
+    };
+    if check_grid(grid).is_err() || !power.is_finite() || power < 0.0 {
+        return f64::NAN;
+    }
+    let z = match opts.normalization {
+        LsNormalization::Standard => power,
+        LsNormalization::Model => power / (1.0 + power),
+        LsNormalization::Log => -(-power).exp_m1(),
+        LsNormalization::Psd => power / (0.5 * prep.yy * prep.w_total),
+    };
+    if !(0.0..=1.0).contains(&z) {
+        return f64::NAN;
+    }
+    let n = series.len() as f64;
+    let (dh, dk) = if opts.floating_mean || opts.center_data {
+        (1.0, 3.0)
+    } else {
+        (0.0, 2.0)
+    };
+    let (nh, nk) = (n - dh, n - dk);
+    // Weighted variance of the (centred) times.
+    let mean_t: f64 = prep.w.iter().zip(&prep.t_days).map(|(w, t)| w * t).sum();
+    let var_t: f64 = prep
+        .w
+        .iter()
+        .zip(&prep.t_days)
+        .map(|(w, t)| w * (t - mean_t) * (t - mean_t))
+        .sum();
+    let w_band = grid.fmax_cpd().abs() * (4.0 * std::f64::consts::PI * var_t).sqrt();
+    let one_minus = 1.0 - z;
+    let fap_single = one_minus.powf(0.5 * nk);
+    let gamma = (2.0 / nh).sqrt() * (ln_gamma(0.5 * nh) - ln_gamma(0.5 * (nh - 1.0))).exp();
+    let tau = gamma * w_band * one_minus.powf(0.5 * (nk - 1.0)) * (0.5 * nh * z).sqrt();
+    // 1 - (1 - a) e^-tau written without cancellation for small values.
+    (-(-tau).exp_m1() + fap_single * (-tau).exp()).clamp(0.0, 1.0)
+}
+
+/// `ln Gamma(x)` for `x > 0`: Stirling's series at `x + 10` or above (truncation error below
+/// 1e-16 there, the next term being `1/(1188 x^9)`), shifted down by the recurrence.
+fn ln_gamma(x: f64) -> f64 {
+    let mut shift = 0.0;
+    let mut z = x;
+    while z < 10.0 {
+        shift += z.ln();
+        z += 1.0;
+    }
+    let inv = 1.0 / z;
+    let inv2 = inv * inv;
+    let series =
+        inv * (1.0 / 12.0 - inv2 * (1.0 / 360.0 - inv2 * (1.0 / 1260.0 - inv2 * (1.0 / 1680.0))));
+    (z - 0.5) * z.ln() - z + 0.5 * (std::f64::consts::TAU).ln() + series - shift
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ln_gamma_matches_factorials() {
+        // Gamma(n) = (n-1)!, exact in f64 for these n; Gamma(1/2) = sqrt(pi).
+        let mut fact = 1.0f64;
+        for n in 1..25 {
+            let err = (ln_gamma(n as f64) - fact.ln()).abs();
+            assert!(err < 1e-13 * fact.ln().abs().max(1.0), "n = {n}: {err}");
+            fact *= n as f64;
+        }
+        assert!((ln_gamma(0.5) - std::f64::consts::PI.sqrt().ln()).abs() < 1e-14);
+    }
+
+    #[test]
+    fn smooth_sizes() {
+        // 14 = 2 * 7 is not 5-smooth, 15 = 3 * 5 is; 8 is the floor.
+        assert_eq!(smooth_size(14), 15);
+        assert_eq!(smooth_size(3), 8);
+        // 2 * 5863 (the `small` grid): 12000 = 2^5 3 5^3 is the next 5-smooth size.
+        assert_eq!(smooth_size(11726), 12000);
+    }
+}
