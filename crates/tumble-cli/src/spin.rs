@@ -73,6 +73,8 @@ fn body_from(args: &SpinArgs) -> Result<Body> {
     }
 }
 
+type PeriodSolver = fn(&Body, f64, f64) -> PeriodSolutions;
+
 /// The state and, for a period request, the solutions in both modes.
 fn state_from(args: &SpinArgs, body: &Body) -> Result<(SpinState, Option<PeriodSolutions>)> {
     let mode = || -> Result<Mode> {
@@ -99,24 +101,30 @@ fn state_from(args: &SpinArgs, body: &Body) -> Result<(SpinState, Option<PeriodS
              or --m2e-km2"
         );
     }
-    if forms[0] {
-        let (Some(p_phi), Some(p_psi)) = l_pair else {
-            bail!("--p-phi-l-days and --p-psi-l-days go together");
+    // Both period forms: the pair must be complete, then both modes are solved.
+    let period_forms: [(bool, (Option<f64>, Option<f64>), &str, PeriodSolver); 2] = [
+        (
+            forms[0],
+            l_pair,
+            "--p-phi-l-days and --p-psi-l-days go together",
+            solve_periods_l,
+        ),
+        (
+            forms[1],
+            s_pair,
+            "--p-phi-s-days and --p-psi-days go together",
+            solve_periods_s,
+        ),
+    ];
+    for (given, pair, incomplete, solver) in period_forms {
+        if !given {
+            continue;
+        }
+        let (Some(p_phi), Some(p_psi)) = pair else {
+            bail!("{incomplete}");
         };
         let mode = mode()?;
-        let sols = solve_periods_l(body, p_phi, p_psi);
-        let state = sols
-            .get(mode)
-            .clone()
-            .with_context(|| format!("no {mode} state has these periods"))?;
-        return Ok((state, Some(sols)));
-    }
-    if forms[1] {
-        let (Some(p_phi), Some(p_psi)) = s_pair else {
-            bail!("--p-phi-s-days and --p-psi-days go together");
-        };
-        let mode = mode()?;
-        let sols = solve_periods_s(body, p_phi, p_psi);
+        let sols = solver(body, p_phi, p_psi);
         let state = sols
             .get(mode)
             .clone()

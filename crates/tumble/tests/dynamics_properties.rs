@@ -3,6 +3,8 @@
 //! principal-axis limit, the symmetric-top closed forms, quadrature of the Euler-angle rates, the
 //! inverse problem, and errors on bad input.
 
+mod support;
+
 use std::f64::consts::{PI, TAU};
 
 use proptest::prelude::*;
@@ -548,23 +550,7 @@ fn quaternion_and_frame() {
             let [w, x, y, z] = att.quaternion();
             assert!(w >= 0.0);
             assert!((w * w + x * x + y * y + z * z - 1.0).abs() < 1e-15);
-            let q = [
-                [
-                    1.0 - 2.0 * (y * y + z * z),
-                    2.0 * (x * y - w * z),
-                    2.0 * (x * z + w * y),
-                ],
-                [
-                    2.0 * (x * y + w * z),
-                    1.0 - 2.0 * (x * x + z * z),
-                    2.0 * (y * z - w * x),
-                ],
-                [
-                    2.0 * (x * z - w * y),
-                    2.0 * (y * z + w * x),
-                    1.0 - 2.0 * (x * x + y * y),
-                ],
-            ];
+            let q = support::quat_to_matrix([w, x, y, z]);
             for (qr, ar) in q.iter().zip(&att.matrix) {
                 for (qv, av) in qr.iter().zip(ar) {
                     assert!((qv - av).abs() < 1e-14);

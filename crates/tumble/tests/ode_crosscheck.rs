@@ -233,28 +233,6 @@ fn mat_err(a: &Mat3, b: &Mat3) -> (f64, f64, f64) {
     worst
 }
 
-/// Rotation matrix of a unit quaternion (w, x, y, z) (independent of the library's conversion).
-fn quat_to_matrix(q: [f64; 4]) -> Mat3 {
-    let [w, x, y, z] = q;
-    [
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - w * z),
-            2.0 * (x * z + w * y),
-        ],
-        [
-            2.0 * (x * y + w * z),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - w * x),
-        ],
-        [
-            2.0 * (x * z - w * y),
-            2.0 * (y * z + w * x),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ]
-}
-
 /// Integrate the reference from `w0` and the state's own R(0), over >= N_PSI_PERIODS P_psi.
 fn reference(
     body: &Body,
@@ -331,7 +309,7 @@ fn crosscheck(label: &str, body: &Body, state: &SpinState, w0: [f64; 3]) -> Erro
         let (err, ex, got) = mat_err(&r_ref, &batch[k].matrix);
         e.record(label, "R (attitude_batch)", err, MATRIX_TOL, t, ex, got);
         let q = att.quaternion();
-        let (err, ex, got) = mat_err(&r_ref, &quat_to_matrix(q));
+        let (err, ex, got) = mat_err(&r_ref, &support::quat_to_matrix(q));
         e.record(label, "R from quaternion", err, MATRIX_TOL, t, ex, got);
         e.record(
             label,
