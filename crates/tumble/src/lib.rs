@@ -21,6 +21,8 @@ pub mod dynamics;
 pub mod elliptic;
 pub mod observing;
 pub mod progress;
+pub mod scattering;
+pub mod shapes;
 pub mod spectra;
 pub mod timeseries;
 pub mod tolerances;

@@ -1,0 +1,1 @@
+//! Scattering laws (work in progress).

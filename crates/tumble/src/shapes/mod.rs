@@ -1,0 +1,1 @@
+//! Shapes: triaxial ellipsoids and polyhedral models (work in progress).
