@@ -8,9 +8,12 @@ mod csvio;
 mod observe_cmd;
 mod plot;
 mod progress_bar;
+mod scenario;
+mod simulate_cmd;
 mod spectrum_cmd;
 mod spin;
 use observe_cmd::{ObserveArgs, run_observe};
+use simulate_cmd::{SimulateArgs, run_simulate};
 use spectrum_cmd::{SpectrumArgs, run_spectrum};
 use spin::{SpinArgs, run_spin, run_table1};
 
@@ -30,6 +33,8 @@ enum Command {
     /// Solve a torque-free spin state and print its component periods in both conventions.
     Spin(SpinArgs),
     /// The four rotation states of the paper's Table 1, solved from their L-convention periods.
+    /// Render the lightcurve of a scenario (shape, spin, geometry, scattering law, times).
+    Simulate(SimulateArgs),
     /// Spectrum of a time series (fft, dirty, clean, lomb-scargle) with peaks and a plot.
     Spectrum(SpectrumArgs),
     /// Apply an observing run (nightly windows, random losses, Gaussian noise) to a lightcurve CSV.
@@ -48,6 +53,7 @@ fn main() -> ExitCode {
         Command::Table1 { json } => run_table1(json),
         Command::Observe(args) => run_observe(&args),
         Command::Spectrum(args) => run_spectrum(&args),
+        Command::Simulate(args) => run_simulate(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

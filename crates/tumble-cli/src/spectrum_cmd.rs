@@ -129,6 +129,16 @@ fn peaks_json(peaks: &[Peak]) -> serde_json::Value {
     )
 }
 
+/// Grid, power, amplitude (where it applies), the window's grid and power (dirty, clean), and a
+/// second panel above the main one (the dirty spectrum for CLEAN).
+type Computed = (
+    FreqGrid,
+    Vec<f64>,
+    Option<Vec<f64>>,
+    Option<(FreqGrid, Vec<f64>)>,
+    Option<(String, Vec<f64>)>,
+);
+
 pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
     let read = read_series(&args.input, &args.columns)?;
     if read.skipped_rows > 0 {
@@ -158,13 +168,7 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
     let resolution = 1.0 / span;
     let method = sum_method(args)?;
     let out = |name: &str| args.out.join(name);
-    let (grid, power, amplitude, window, extra_panel): (
-        FreqGrid,
-        Vec<f64>,
-        Option<Vec<f64>>,
-        Option<(FreqGrid, Vec<f64>)>,
-        Option<(String, Vec<f64>)>,
-    ) = match args.method {
+    let (grid, power, amplitude, window, extra_panel): Computed = match args.method {
         Method::Fft => {
             let opts = FftOptions {
                 zero_pad_factor: args.zero_pad,

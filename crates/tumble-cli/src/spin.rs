@@ -74,6 +74,8 @@ fn body_from(args: &SpinArgs) -> Result<Body> {
 }
 
 type PeriodSolver = fn(&Body, f64, f64) -> PeriodSolutions;
+/// Whether the form was given, its (P_phi, P_psi), the message when incomplete, its solver.
+type PeriodForm = (bool, (Option<f64>, Option<f64>), &'static str, PeriodSolver);
 
 /// The state and, for a period request, the solutions in both modes.
 fn state_from(args: &SpinArgs, body: &Body) -> Result<(SpinState, Option<PeriodSolutions>)> {
@@ -102,7 +104,7 @@ fn state_from(args: &SpinArgs, body: &Body) -> Result<(SpinState, Option<PeriodS
         );
     }
     // Both period forms: the pair must be complete, then both modes are solved.
-    let period_forms: [(bool, (Option<f64>, Option<f64>), &str, PeriodSolver); 2] = [
+    let period_forms: [PeriodForm; 2] = [
         (
             forms[0],
             l_pair,

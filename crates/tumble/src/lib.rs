@@ -19,8 +19,10 @@
 
 pub mod dynamics;
 pub mod elliptic;
+pub mod geometry;
 pub mod observing;
 pub mod progress;
+pub mod rendering;
 pub mod scattering;
 pub mod shapes;
 pub mod spectra;

@@ -9,8 +9,9 @@
 //! to the window's main lobe, plus the residual.
 
 use num_complex::Complex64;
+use rayon::prelude::*;
 
-use super::direct::{MAX_GRID_LEN, Prepared, check_grid, hermitian_sum};
+use super::direct::{MAX_GRID_LEN, Prepared, check_grid, dirty_and_window_direct, hermitian_sum};
 use super::{ComplexSpectrum, FreqGrid, SpectraError, SumMethod};
 use crate::progress::Progress;
 use crate::timeseries::TimeSeries;
@@ -239,30 +240,33 @@ pub fn clean(
     progress.start(opts.max_iterations as u64 + 3);
 
     let q = prep.centred_weights(series);
-    let dirty = hermitian_sum(&prep.tau_days, &q, &grid, opts.method);
-    progress.advance(1);
     let inv_n = 1.0 / series.len() as f64;
-    let w = hermitian_sum(
-        &prep.tau_days,
-        &vec![inv_n; series.len()],
-        &wgrid,
-        opts.method,
-    );
-    progress.advance(1);
+    let (dirty, w) = match opts.method {
+        // One recurrence for both sums on 0..=fmax (both grids start at 0 with the same step).
+        SumMethod::Direct => {
+            let pair = dirty_and_window_direct(&prep.tau_days, &q, inv_n, &wgrid, n);
+            progress.advance(2);
+            pair
+        }
+        SumMethod::Fast { .. } => {
+            let dirty = hermitian_sum(&prep.tau_days, &q, &grid, opts.method);
+            progress.advance(1);
+            let w = hermitian_sum(
+                &prep.tau_days,
+                &vec![inv_n; series.len()],
+                &wgrid,
+                opts.method,
+            );
+            progress.advance(1);
+            (dirty, w)
+        }
+    };
     let t_mid_rel_days = prep.tau_days.iter().sum::<f64>() * inv_n;
 
-    let mut residual = dirty.clone();
-    let mut power: Vec<f64> = residual.iter().map(|v| v.norm_sqr()).collect();
-    // First maximum of |R|^2 (ties to the lower frequency, reproducibly).
-    let argmax = |pw: &[f64]| {
-        let mut best = (0, -1.0);
-        for (k, &p) in pw.iter().enumerate() {
-            if p > best.1 {
-                best = (k, p);
-            }
-        }
-        best
-    };
+    // Structure of arrays: the update below vectorises (8 flops per bin).
+    let (mut res_re, mut res_im): (Vec<f64>, Vec<f64>) = dirty.iter().map(|v| (v.re, v.im)).unzip();
+    let (w_re, w_im): (Vec<f64>, Vec<f64>) = w.iter().map(|v| (v.re, v.im)).unzip();
+    let mut power: Vec<f64> = dirty.iter().map(|v| v.norm_sqr()).collect();
     let mut best = argmax(&power);
     let mut bins = vec![Complex64::ZERO; n];
     let mut iterations = 0;
@@ -278,7 +282,7 @@ pub fn clean(
         if threshold2.is_some_and(|t2| peak2 < t2) {
             break StopReason::NoiseThreshold;
         }
-        let rp = residual[p];
+        let rp = Complex64::new(res_re[p], res_im[p]);
         let w2 = w[2 * p];
         let denom = 1.0 - w2.norm_sqr();
         let a = if denom > MIRROR_DENOM_MIN {
@@ -287,25 +291,46 @@ pub fn clean(
             0.5 * rp
         };
         let c = opts.gain * a;
-        let cc = c.conj();
         bins[p] += c;
-        // R_k -= c W(nu_k - nu_p) + c* W(nu_k + nu_p), W(-nu) = W*(nu).
-        // Split at k = p so neither loop branches on the sign of nu_k - nu_p; the power is kept per
-        // bin and searched afterwards (a dependent max in the loop would serialise it).
-        let (below, above) = residual.split_at_mut(p);
-        let (pw_below, pw_above) = power.split_at_mut(p);
-        for (k, (r, pw)) in below.iter_mut().zip(pw_below.iter_mut()).enumerate() {
-            *r -= c * w[p - k].conj() + cc * w[k + p];
-            *pw = r.norm_sqr();
-        }
-        for (j, (r, pw)) in above.iter_mut().zip(pw_above.iter_mut()).enumerate() {
-            *r -= c * w[j] + cc * w[j + 2 * p];
-            *pw = r.norm_sqr();
-        }
-        best = argmax(&power);
+        // R_k -= c W(nu_k - nu_p) + c* W(nu_k + nu_p), W(-nu) = W*(nu). Large grids are split
+        // over threads (each slice then stays in its core's cache); the elementwise update and the
+        // first-index maximum give the same bits either way.
+        best = if n >= PARALLEL_MIN_BINS {
+            let chunk = n
+                .div_ceil(rayon::current_num_threads())
+                .max(PARALLEL_MIN_BINS / 4);
+            res_re
+                .par_chunks_mut(chunk)
+                .zip(res_im.par_chunks_mut(chunk))
+                .zip(power.par_chunks_mut(chunk))
+                .enumerate()
+                .map(|(i, ((rr, ri), pw))| {
+                    subtract(i * chunk, rr, ri, pw, p, c, &w_re, &w_im);
+                    let (k, m) = argmax(pw);
+                    (i * chunk + k, m)
+                })
+                .reduce(
+                    || (usize::MAX, f64::NEG_INFINITY),
+                    |a, b| {
+                        if b.1 > a.1 || (b.1 == a.1 && b.0 < a.0) {
+                            b
+                        } else {
+                            a
+                        }
+                    },
+                )
+        } else {
+            subtract(0, &mut res_re, &mut res_im, &mut power, p, c, &w_re, &w_im);
+            argmax(&power)
+        };
         iterations += 1;
         progress.advance(1);
     };
+    let residual: Vec<Complex64> = res_re
+        .iter()
+        .zip(&res_im)
+        .map(|(&re, &im)| Complex64::new(re, im))
+        .collect();
     if iterations < opts.max_iterations {
         progress.advance((opts.max_iterations - iterations) as u64);
     }
@@ -372,6 +397,89 @@ pub fn clean(
     })
 }
 
+/// Grids from this size update the residual in parallel (below it the rayon hand-off, ~10 us per
+/// iteration, outweighs the work).
+const PARALLEL_MIN_BINS: usize = 16_384;
+
+/// `R_k -= c W(nu_k - nu_p) + c* W(nu_k + nu_p)` and `|R_k|^2` for bins `k0..k0 + len`. With
+/// `W- = W(nu_k - nu_p)`, `W+ = W(nu_k + nu_p)`: `Re = cr (W-r + W+r) + ci (W+i - W-i)`,
+/// `Im = cr (W-i + W+i) + ci (W-r - W+r)` (8 flops). Split at `k = p` so neither loop branches on
+/// the sign of `nu_k - nu_p`.
+#[allow(clippy::too_many_arguments)]
+fn subtract(
+    k0: usize,
+    res_re: &mut [f64],
+    res_im: &mut [f64],
+    power: &mut [f64],
+    p: usize,
+    c: Complex64,
+    w_re: &[f64],
+    w_im: &[f64],
+) {
+    let (cr, ci) = (c.re, c.im);
+    let upd = |rr: &mut f64, ri: &mut f64, pw: &mut f64, mr: f64, mi: f64, pr: f64, pi: f64| {
+        *rr -= cr * (mr + pr) + ci * (pi - mi);
+        *ri -= cr * (mi + pi) + ci * (mr - pr);
+        *pw = *rr * *rr + *ri * *ri;
+    };
+    let len = res_re.len();
+    let split = p.saturating_sub(k0).min(len);
+    // k < p: W- = conj(W[p - k]), W+ = W[k + p].
+    for (j, ((rr, ri), pw)) in res_re[..split]
+        .iter_mut()
+        .zip(&mut res_im[..split])
+        .zip(&mut power[..split])
+        .enumerate()
+    {
+        let k = k0 + j;
+        upd(
+            rr,
+            ri,
+            pw,
+            w_re[p - k],
+            -w_im[p - k],
+            w_re[k + p],
+            w_im[k + p],
+        );
+    }
+    // k >= p: W- = W[k - p], W+ = W[k + p] (none when the slice ends below p).
+    if split == len {
+        return;
+    }
+    let (a, m) = (k0 + split - p, len - split);
+    let b = k0 + split + p;
+    for (((((rr, ri), pw), (mr, mi)), pr), pi) in res_re[split..]
+        .iter_mut()
+        .zip(&mut res_im[split..])
+        .zip(&mut power[split..])
+        .zip(w_re[a..a + m].iter().zip(&w_im[a..a + m]))
+        .zip(&w_re[b..b + m])
+        .zip(&w_im[b..b + m])
+    {
+        upd(rr, ri, pw, *mr, *mi, *pr, *pi);
+    }
+}
+
+/// First index of the largest power (ties to the lower frequency, reproducibly) and that power. The
+/// maximum is found lane-wise (vectorisable: max is exact in any order), then its first index.
+fn argmax(power: &[f64]) -> (usize, f64) {
+    const L: usize = 8;
+    let mut lanes = [f64::NEG_INFINITY; L];
+    let chunks = power.chunks_exact(L);
+    let tail = chunks.remainder();
+    for ch in chunks {
+        for l in 0..L {
+            lanes[l] = if ch[l] > lanes[l] { ch[l] } else { lanes[l] };
+        }
+    }
+    let max = lanes
+        .iter()
+        .chain(tail)
+        .fold(f64::NEG_INFINITY, |a, &b| if b > a { b } else { a });
+    let k = power.iter().position(|&p| p == max).unwrap_or(0);
+    (k, if power.is_empty() { -1.0 } else { max })
+}
+
 /// Gaussian `exp(-nu^2 / (2 sigma^2))` fitted to `|W|` on its main lobe above half maximum: least
 /// squares of `ln |W|` against `-nu^2/(2 sigma^2)` (a line through the origin, since W(0) = 1), so an
 /// exact Gaussian lobe is recovered exactly whatever the grid step.
@@ -401,4 +509,47 @@ fn fit_beam(w: &[Complex64], df: f64) -> Result<f64, SpectraError> {
         });
     }
     Ok((sxx / sxy).sqrt())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The chunked (parallel) update is the serial one, bit for bit, whatever the chunking and the
+    /// peak's position relative to the chunks.
+    #[test]
+    fn chunked_subtraction_equals_serial() {
+        let n = 301;
+        let val = |k: usize, s: f64| ((k as f64 * s).sin() * 0.3, (k as f64 * s * 1.7).cos() * 0.2);
+        let (w_re, w_im): (Vec<f64>, Vec<f64>) = (0..2 * n - 1).map(|k| val(k, 0.37)).unzip();
+        let (r_re, r_im): (Vec<f64>, Vec<f64>) = (0..n).map(|k| val(k, 0.11)).unzip();
+        let c = Complex64::new(0.013, -0.007);
+        for p in [0, 1, 37, 150, n - 1] {
+            let (mut sr, mut si, mut sp) = (r_re.clone(), r_im.clone(), vec![0.0; n]);
+            subtract(0, &mut sr, &mut si, &mut sp, p, c, &w_re, &w_im);
+            // Against the complex formula at a few bins.
+            for k in [0, p, n - 1] {
+                let wm = if k >= p {
+                    Complex64::new(w_re[k - p], w_im[k - p])
+                } else {
+                    Complex64::new(w_re[p - k], -w_im[p - k])
+                };
+                let wp = Complex64::new(w_re[k + p], w_im[k + p]);
+                let want = Complex64::new(r_re[k], r_im[k]) - (c * wm + c.conj() * wp);
+                assert!((Complex64::new(sr[k], si[k]) - want).norm() < 1e-15);
+            }
+            for chunk in [1, 7, 100, n] {
+                let (mut cr, mut ci, mut cp) = (r_re.clone(), r_im.clone(), vec![0.0; n]);
+                for (i, ((a, b), d)) in cr
+                    .chunks_mut(chunk)
+                    .zip(ci.chunks_mut(chunk))
+                    .zip(cp.chunks_mut(chunk))
+                    .enumerate()
+                {
+                    subtract(i * chunk, a, b, d, p, c, &w_re, &w_im);
+                }
+                assert!(cr == sr && ci == si && cp == sp, "p {p} chunk {chunk}");
+            }
+        }
+    }
 }

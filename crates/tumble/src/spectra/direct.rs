@@ -1,5 +1,5 @@
 //! The dirty spectrum and the spectral window of Roberts, Lehar & Dreher (1987, AJ 93, 968), by
-//! direct summation or by the non-uniform FFT of [`super::nufft`]:
+//! direct summation or by the non-uniform FFT of `spectra/nufft.rs`:
 //!
 //! `D(nu) = (1/N) sum_r y_r exp(-2 pi i nu tau_r)`, `y` mean-subtracted, and
 //! `W(nu) = (1/N) sum_r exp(-2 pi i nu tau_r)`,
@@ -267,46 +267,134 @@ pub(crate) fn direct_sum(tau: &[f64], q: &[f64], grid: &FreqGrid) -> Vec<Complex
 
 fn direct_sum_with(tau: &[f64], q: &[f64], grid: &FreqGrid, kernel: Kernel) -> Vec<Complex64> {
     debug_assert_eq!(tau.len(), q.len());
-    // Padded to whole groups with zero weights (zero phasors contribute nothing).
-    let np = tau.len().div_ceil(GROUP) * GROUP;
-    let mut tau_p = tau.to_vec();
-    tau_p.resize(np, 0.0);
-    let mut q_p = q.to_vec();
-    q_p.resize(np, 0.0);
-    let steps: Vec<Phasors> = tau_p
-        .chunks_exact(GROUP)
-        .map(|t| {
-            let mut p = Phasors::default();
-            for (i, &t) in t.iter().enumerate() {
-                let (s, c) = sin_cos_turns(grid.df_cpd * t);
-                p.re[i / LANES][i % LANES] = c;
-                p.im[i / LANES][i % LANES] = -s;
-            }
-            p
-        })
-        .collect();
+    let (tau_p, q_p) = (padded(tau), padded(q));
+    let steps = steps(&tau_p, grid.df_cpd);
     let mut out = vec![Complex64::ZERO; grid.n];
     out.par_chunks_mut(SEED_EVERY)
         .enumerate()
         .for_each(|(b, block)| {
             let f_start = grid.freq_cpd(b * SEED_EVERY);
-            let mut part_re = vec![[0.0; LANES]; block.len()];
-            let mut part_im = vec![[0.0; LANES]; block.len()];
-            for (g, step) in steps.iter().enumerate() {
-                let mut c = Phasors::default();
-                for i in 0..GROUP {
-                    let r = g * GROUP + i;
-                    let (s, co) = sin_cos_turns(f_start * tau_p[r]);
-                    c.re[i / LANES][i % LANES] = q_p[r] * co;
-                    c.im[i / LANES][i % LANES] = -q_p[r] * s;
-                }
-                kernel(&c, step, &mut part_re, &mut part_im);
-            }
-            for ((o, pr), pi) in block.iter_mut().zip(&part_re).zip(&part_im) {
-                *o = Complex64::new(pr.iter().sum(), pi.iter().sum());
-            }
+            single_block(&tau_p, &q_p, &steps, f_start, block, kernel)
         });
     out
+}
+
+/// Padded to whole groups with zeros (zero weights contribute nothing).
+fn padded(v: &[f64]) -> Vec<f64> {
+    let mut p = v.to_vec();
+    p.resize(v.len().div_ceil(GROUP) * GROUP, 0.0);
+    p
+}
+
+/// Per-point phasor steps `exp(-2 pi i df tau)`, exact to rounding, by group.
+fn steps(tau_p: &[f64], df_cpd: f64) -> Vec<Phasors> {
+    tau_p
+        .chunks_exact(GROUP)
+        .map(|t| {
+            let mut p = Phasors::default();
+            for (i, &t) in t.iter().enumerate() {
+                let (s, c) = sin_cos_turns(df_cpd * t);
+                p.re[i / LANES][i % LANES] = c;
+                p.im[i / LANES][i % LANES] = -s;
+            }
+            p
+        })
+        .collect()
+}
+
+/// Exact seeds `q_r exp(-2 pi i f tau_r)` of group g.
+fn seeds(tau_p: &[f64], q_p: &[f64], g: usize, f_cpd: f64) -> Phasors {
+    let mut c = Phasors::default();
+    for i in 0..GROUP {
+        let r = g * GROUP + i;
+        let (s, co) = sin_cos_turns(f_cpd * tau_p[r]);
+        let w = q_p[r];
+        c.re[i / LANES][i % LANES] = w * co;
+        c.im[i / LANES][i % LANES] = -w * s;
+    }
+    c
+}
+
+/// One block of frequencies from `f_start`, all groups of points.
+fn single_block(
+    tau_p: &[f64],
+    q_p: &[f64],
+    steps: &[Phasors],
+    f_start: f64,
+    block: &mut [Complex64],
+    kernel: Kernel,
+) {
+    let mut part_re = vec![[0.0; LANES]; block.len()];
+    let mut part_im = vec![[0.0; LANES]; block.len()];
+    for (g, step) in steps.iter().enumerate() {
+        let c = seeds(tau_p, q_p, g, f_start);
+        kernel(&c, step, &mut part_re, &mut part_im);
+    }
+    for ((o, pr), pi) in block.iter_mut().zip(&part_re).zip(&part_im) {
+        *o = Complex64::new(pr.iter().sum(), pi.iter().sum());
+    }
+}
+
+/// The dirty spectrum (weights `q`) on the first `n_dirty` frequencies of `grid` and the window
+/// (constant weight `w_const`) on all of it, from one phasor recurrence where both are needed:
+/// 8 flops per term for the pair instead of 12 for two sums.
+pub(crate) fn dirty_and_window_direct(
+    tau: &[f64],
+    q: &[f64],
+    w_const: f64,
+    grid: &FreqGrid,
+    n_dirty: usize,
+) -> (Vec<Complex64>, Vec<Complex64>) {
+    let (k, p) = (select_kernel(), select_pair_kernel());
+    direct_pair_with(tau, q, w_const, grid, n_dirty, k, p)
+}
+
+fn direct_pair_with(
+    tau: &[f64],
+    q: &[f64],
+    w_const: f64,
+    grid: &FreqGrid,
+    n_dirty: usize,
+    kernel: Kernel,
+    pair: PairKernel,
+) -> (Vec<Complex64>, Vec<Complex64>) {
+    debug_assert!(n_dirty <= grid.n && tau.len() == q.len());
+    let (tau_p, q_p) = (padded(tau), padded(q));
+    let w_p = padded(&vec![w_const; tau.len()]);
+    // Unit phasors for the pair, zero on the padding.
+    let ones_p = padded(&vec![1.0; tau.len()]);
+    let steps = steps(&tau_p, grid.df_cpd);
+    let mut window = vec![Complex64::ZERO; grid.n];
+    // Whole blocks, so that every block of the window up to n_dirty has its dirty partner.
+    let mut dirty = vec![Complex64::ZERO; n_dirty.div_ceil(SEED_EVERY) * SEED_EVERY];
+    let partners = dirty
+        .chunks_mut(SEED_EVERY)
+        .map(Some)
+        .chain(std::iter::repeat_with(|| None));
+    let blocks: Vec<_> = window.chunks_mut(SEED_EVERY).zip(partners).collect();
+    blocks
+        .into_par_iter()
+        .enumerate()
+        .for_each(|(b, (wb, db))| {
+            let f_start = grid.freq_cpd(b * SEED_EVERY);
+            let Some(db) = db else {
+                return single_block(&tau_p, &w_p, &steps, f_start, wb, kernel);
+            };
+            let mut parts = vec![[[0.0; LANES]; 4]; wb.len()];
+            for (g, step) in steps.iter().enumerate() {
+                let mut y = [[0.0; LANES]; ROWS];
+                for (i, &v) in q_p[g * GROUP..(g + 1) * GROUP].iter().enumerate() {
+                    y[i / LANES][i % LANES] = v;
+                }
+                pair(&seeds(&tau_p, &ones_p, g, f_start), &y, step, &mut parts);
+            }
+            for ((d, w), p) in db.iter_mut().zip(wb.iter_mut()).zip(&parts) {
+                *d = Complex64::new(p[0].iter().sum(), p[1].iter().sum());
+                *w = w_const * Complex64::new(p[2].iter().sum(), p[3].iter().sum());
+            }
+        });
+    dirty.truncate(n_dirty);
+    (dirty, window)
 }
 
 /// Lane rows of one group of points.
@@ -368,6 +456,92 @@ fn kernel_avx2(
     }
     // SAFETY: selected by `select_kernel` only when the CPU reports avx2 and fma.
     unsafe { inner(c, s, part_re, part_im) }
+}
+
+type PairKernel = fn(&Phasors, &[[f64; LANES]; ROWS], &Phasors, &mut [[[f64; LANES]; 4]]);
+
+fn select_pair_kernel() -> PairKernel {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f")
+            && std::arch::is_x86_feature_detected!("fma")
+        {
+            return pair_avx512;
+        }
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            return pair_avx2;
+        }
+    }
+    pair_generic::<false>
+}
+
+#[cfg(target_arch = "x86_64")]
+fn pair_avx512(
+    c: &Phasors,
+    y: &[[f64; LANES]; ROWS],
+    s: &Phasors,
+    parts: &mut [[[f64; LANES]; 4]],
+) {
+    #[target_feature(enable = "avx512f,fma")]
+    fn inner(c: &Phasors, y: &[[f64; LANES]; ROWS], s: &Phasors, parts: &mut [[[f64; LANES]; 4]]) {
+        pair_generic::<true>(c, y, s, parts);
+    }
+    // SAFETY: selected by `select_pair_kernel` only when the CPU reports avx512f and fma.
+    unsafe { inner(c, y, s, parts) }
+}
+
+#[cfg(target_arch = "x86_64")]
+fn pair_avx2(c: &Phasors, y: &[[f64; LANES]; ROWS], s: &Phasors, parts: &mut [[[f64; LANES]; 4]]) {
+    #[target_feature(enable = "avx2,fma")]
+    fn inner(c: &Phasors, y: &[[f64; LANES]; ROWS], s: &Phasors, parts: &mut [[[f64; LANES]; 4]]) {
+        pair_generic::<true>(c, y, s, parts);
+    }
+    // SAFETY: selected by `select_pair_kernel` only when the CPU reports avx2 and fma.
+    unsafe { inner(c, y, s, parts) }
+}
+
+/// As [`kernel_generic`] with unweighted phasors, accumulating `y c` (dirty: parts 0, 1) and `c`
+/// (window: parts 2, 3).
+#[inline(always)]
+fn pair_generic<const FMA: bool>(
+    c: &Phasors,
+    y: &[[f64; LANES]; ROWS],
+    s: &Phasors,
+    parts: &mut [[[f64; LANES]; 4]],
+) {
+    let fma = |a: f64, b: f64, c: f64| if FMA { a.mul_add(b, c) } else { a * b + c };
+    let mul_sub = |a: f64, b: f64, c: f64, d: f64| {
+        if FMA {
+            a.mul_add(b, -(c * d))
+        } else {
+            a * b - c * d
+        }
+    };
+    let mul_add = |a: f64, b: f64, c: f64, d: f64| {
+        if FMA {
+            a.mul_add(b, c * d)
+        } else {
+            a * b + c * d
+        }
+    };
+    let (mut cr, mut ci) = (c.re, c.im);
+    let (sr, si) = (s.re, s.im);
+    for p in parts.iter_mut() {
+        for l in 0..LANES {
+            p[0][l] = fma(y[1][l], cr[1][l], fma(y[0][l], cr[0][l], p[0][l]));
+            p[1][l] = fma(y[1][l], ci[1][l], fma(y[0][l], ci[0][l], p[1][l]));
+            p[2][l] += cr[0][l] + cr[1][l];
+            p[3][l] += ci[0][l] + ci[1][l];
+        }
+        for g in 0..ROWS {
+            for l in 0..LANES {
+                let (x, z) = (cr[g][l], ci[g][l]);
+                cr[g][l] = mul_sub(x, sr[g][l], z, si[g][l]);
+                ci[g][l] = mul_add(x, si[g][l], z, sr[g][l]);
+            }
+        }
+    }
 }
 
 /// For each frequency of the block: add the group's phasors into the lane-wide partial sums, then
@@ -439,18 +613,19 @@ mod tests {
                     .sum()
             })
             .collect();
-        let mut kernels: Vec<(&str, Kernel)> = vec![("generic", kernel_generic::<false>)];
+        let mut kernels: Vec<(&str, Kernel, PairKernel)> =
+            vec![("generic", kernel_generic::<false>, pair_generic::<false>)];
         #[cfg(target_arch = "x86_64")]
         {
             if std::arch::is_x86_feature_detected!("avx2")
                 && std::arch::is_x86_feature_detected!("fma")
             {
-                kernels.push(("avx2", kernel_avx2));
+                kernels.push(("avx2", kernel_avx2, pair_avx2));
             }
             if std::arch::is_x86_feature_detected!("avx512f")
                 && std::arch::is_x86_feature_detected!("fma")
             {
-                kernels.push(("avx512", kernel_avx512));
+                kernels.push(("avx512", kernel_avx512, pair_avx512));
             }
         }
         // Per unit of sum |q|: argument rounding ~4 eps |nu tau| turns in each sum, plus <= 2 eps per
@@ -460,14 +635,36 @@ mod tests {
             * f64::EPSILON
             * (2.0 * std::f64::consts::TAU * 4.0 * grid.fmax_cpd() * 40.0
                 + 4.0 * SEED_EVERY as f64);
-        for (name, k) in kernels {
+        let naive_w: Vec<Complex64> = grid
+            .freqs_cpd()
+            .iter()
+            .map(|&f| {
+                tau.iter()
+                    .map(|&t| {
+                        let (s, c) = (std::f64::consts::TAU * f * t).sin_cos();
+                        Complex64::new(c, -s) / n as f64
+                    })
+                    .sum()
+            })
+            .collect();
+        let max_err = |a: &[Complex64], b: &[Complex64]| {
+            a.iter()
+                .zip(b)
+                .map(|(x, y)| (x - y).norm())
+                .fold(0.0, f64::max)
+        };
+        // The window's weights sum to 1.
+        let tol_w = tol / l1;
+        for (name, k, pk) in kernels {
             let got = direct_sum_with(&tau, &q, &grid, k);
-            let err = got
-                .iter()
-                .zip(&naive)
-                .map(|(a, b)| (a - b).norm())
-                .fold(0.0, f64::max);
+            let err = max_err(&got, &naive);
             assert!(err <= tol, "{name}: {err:e} > {tol:e}");
+            // The pair: dirty on a prefix that ends inside a block, window on the whole grid.
+            let n_dirty = SEED_EVERY + 100;
+            let (d, w) = direct_pair_with(&tau, &q, 1.0 / n as f64, &grid, n_dirty, k, pk);
+            assert_eq!((d.len(), w.len()), (n_dirty, grid.n));
+            let (ed, ew) = (max_err(&d, &naive[..n_dirty]), max_err(&w, &naive_w));
+            assert!(ed <= tol && ew <= tol_w, "{name} pair: {ed:e}, {ew:e}");
         }
     }
 }

@@ -21,10 +21,11 @@
 //!
 //! # Methods
 //! - [`LsMethod::Direct`]: exact sums. For each point the phasor `exp(2 pi i f_k t)` is advanced
-//!   along the uniform grid by one complex multiplication per step, and re-seeded from `sin_cos`
-//!   every [`RESEED_STEPS`] steps, so the recurrence error stays below `RESEED_STEPS * eps` of the
-//!   sums. Frequency blocks run in parallel (rayon); points are processed in cache-sized blocks with
-//!   several independent accumulators so the compiler vectorises (AVX2/AVX-512 when the CPU has it).
+//!   along the uniform grid by one complex multiplication per step, and re-seeded from an exact
+//!   sine and cosine every [`RESEED_STEPS`] steps, so the recurrence error stays below
+//!   ~`RESEED_STEPS * eps` of the sums. Frequency blocks run in parallel (rayon); points are
+//!   processed in L1-sized blocks by explicit AVX-512 or AVX2+FMA kernels chosen at run time (a
+//!   scalar kernel elsewhere), two frequencies per pass over the points.
 //! - [`LsMethod::Fast`]: the same six sums by a non-uniform FFT of type 1 written here
 //!   (Gaussian gridding with the fast exponential factorisation of Greengard & Lee 2004, SIAM Rev.
 //!   46, 443, oversampling 2): one transform for `C, S` and `YC, YS` (shared kernel), one at the
@@ -193,14 +194,14 @@ pub fn lomb_scargle(
     opts: &LombScargleOptions,
 ) -> Result<Periodogram, SpectraError> {
     check_grid(grid)?;
-    if let LsMethod::Fast { rel_tol } = opts.method {
-        if !(rel_tol.is_finite() && rel_tol > 0.0 && rel_tol <= 0.01) {
-            return Err(SpectraError::InvalidParameter {
-                name: "rel_tol",
-                value: rel_tol,
-                reason: "the fast path needs a relative tolerance in (0, 0.01]",
-            });
-        }
+    if let LsMethod::Fast { rel_tol } = opts.method
+        && !(rel_tol.is_finite() && rel_tol > 0.0 && rel_tol <= 0.01)
+    {
+        return Err(SpectraError::InvalidParameter {
+            name: "rel_tol",
+            value: rel_tol,
+            reason: "the fast path needs a relative tolerance in (0, 0.01]",
+        });
     }
     let prep = prepare(series, opts)?;
     let sums = match opts.method {
@@ -261,12 +262,35 @@ fn normalise(p: f64, prep: &Prepared, normalization: LsNormalization) -> f64 {
     }
 }
 
-/// `(sin, cos)` of `2 pi x` for x in cycles: the whole cycles are removed first (exactly), so the
-/// argument of `sin_cos` is at most pi in magnitude.
+/// `(sin, cos)` of `2 pi x` for x in cycles, to ~1 ulp, without a libm call (the direct sums
+/// re-seed ~N Nf / RESEED_STEPS phasors; libm's `sin` + `cos` cost as much as the sums there).
+///
+/// The whole cycles and then the quarter cycles `q` are removed exactly (`x - round(x)` and
+/// `r - q/4` are exact in binary), leaving `|2 pi r'| <= pi/4`, where the Taylor series of sin to
+/// `x^17` and of cos to `x^16` are truncated below 6e-17 relative ((pi/4)^18/18!, (pi/4)^16/17!).
 #[inline]
-fn sin_cos_cycles(x: f64) -> (f64, f64) {
+pub(crate) fn sin_cos_cycles(x: f64) -> (f64, f64) {
     let r = x - x.round();
-    (std::f64::consts::TAU * r).sin_cos()
+    let q = (4.0 * r).round();
+    let a = std::f64::consts::TAU * (r - 0.25 * q);
+    let z = a * a;
+    // Nested Taylor forms: sin a = a (1 - z/(2 3) (1 - z/(4 5) (...))), likewise cos.
+    let mut sp = 1.0 - z * (1.0 / 272.0);
+    for d in [210.0, 156.0, 110.0, 72.0, 42.0, 20.0, 6.0] {
+        sp = 1.0 - z / d * sp;
+    }
+    let sn = a * sp;
+    let mut cp = 1.0 - z * (1.0 / 240.0);
+    for d in [182.0, 132.0, 90.0, 56.0, 30.0, 12.0] {
+        cp = 1.0 - z / d * cp;
+    }
+    let cs = 1.0 - 0.5 * z * cp;
+    match (q as i64).rem_euclid(4) {
+        0 => (sn, cs),
+        1 => (cs, -sn),
+        2 => (-sn, -cs),
+        _ => (-cs, sn),
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -356,7 +380,7 @@ fn add_sums(o: &mut Sums, acc: [f64; 6]) {
     o[5] += 2.0 * acc[5];
 }
 
-/// The scalar kernel (non-x86 or old CPUs): as the SIMD ones, lanes unrolled by hand.
+/// The scalar kernel (non-x86 or old CPUs), the reference of the SIMD ones in the unit tests.
 fn kernel_scalar(block: Block<'_>, out: &mut [Sums]) {
     let Block {
         c,
@@ -508,7 +532,7 @@ fn smooth_size(min: usize) -> usize {
     loop {
         let mut m = n;
         for p in [2, 3, 5] {
-            while m % p == 0 {
+            while m.is_multiple_of(p) {
                 m /= p;
             }
         }
@@ -578,8 +602,9 @@ impl Gridder {
             for (g, st) in grids.iter_mut().zip(strengths) {
                 let c = st[j];
                 for (cell, &vl) in g[q0..q0 + width].iter_mut().zip(&v) {
-                    cell.re = c.re.mul_add(vl, cell.re);
-                    cell.im = c.im.mul_add(vl, cell.im);
+                    // Plain mul + add: `mul_add` is a libm call without the FMA target feature.
+                    cell.re += c.re * vl;
+                    cell.im += c.im * vl;
                 }
             }
         }
@@ -588,12 +613,26 @@ impl Gridder {
 
     /// Folds a padded grid, transforms it, and returns `sum_j c_j exp(i m x_j)` for
     /// `m = -kc .. modes - kc`.
+    /// Deconvolution factors of modes `m = -kc .. modes - kc`: the trapezoid rule of the convolved
+    /// density divided by the Gaussian's transform `2 sqrt(pi tau) exp(-m^2 tau)`, i.e.
+    /// `F(m) = sqrt(pi/tau)/mr exp(m^2 tau) sum_p g_p e^{i m xi_p}`.
+    fn deconvolution(&self, modes: usize, kc: usize) -> Vec<f64> {
+        let scale = (std::f64::consts::PI / self.tau).sqrt() / self.mr as f64;
+        (0..modes)
+            .map(|k| {
+                let m = (k as i64 - kc as i64) as f64;
+                scale * (m * m * self.tau).exp()
+            })
+            .collect()
+    }
+
     fn finish(
         &self,
         padded: &[Complex64],
         modes: usize,
         kc: usize,
         fft: &dyn rustfft::Fft<f64>,
+        deconv: &[f64],
     ) -> Vec<Complex64> {
         let mr = self.mr;
         let mut buf = vec![Complex64::new(0.0, 0.0); mr];
@@ -602,17 +641,23 @@ impl Gridder {
         }
         // Inverse direction: sum_p g_p exp(+2 pi i m p / mr).
         fft.process(&mut buf);
-        // Trapezoid rule of the convolved density, deconvolved by the Gaussian's transform
-        // 2 sqrt(pi tau) exp(-m^2 tau): F(m) = sqrt(pi/tau)/mr exp(m^2 tau) sum_p g_p e^{i m xi_p}.
-        let scale = (std::f64::consts::PI / self.tau).sqrt() / mr as f64;
         (0..modes)
             .map(|k| {
                 let m = k as i64 - kc as i64;
-                let idx = m.rem_euclid(mr as i64) as usize;
-                buf[idx] * (scale * ((m * m) as f64 * self.tau).exp())
+                buf[m.rem_euclid(mr as i64) as usize] * deconv[k]
             })
             .collect()
     }
+}
+
+/// A cached inverse FFT plan (planning costs as much as a transform of the benchmark sizes).
+fn inverse_fft(len: usize) -> std::sync::Arc<dyn rustfft::Fft<f64>> {
+    static PLANNER: std::sync::OnceLock<std::sync::Mutex<rustfft::FftPlanner<f64>>> =
+        std::sync::OnceLock::new();
+    let planner = PLANNER.get_or_init(|| std::sync::Mutex::new(rustfft::FftPlanner::new()));
+    // A poisoned lock only means another thread panicked while planning; the cache is still usable.
+    let mut guard = planner.lock().unwrap_or_else(|e| e.into_inner());
+    guard.plan_fft_inverse(len)
 }
 
 fn fast_sums(prep: &Prepared, grid: &FreqGrid, rel_tol: f64) -> Vec<Sums> {
@@ -631,28 +676,28 @@ fn fast_sums(prep: &Prepared, grid: &FreqGrid, rel_tol: f64) -> Vec<Sums> {
     for j in 0..n {
         let t = prep.t_days[j];
         let u = grid.df_cpd * t;
-        x1.push(two_pi * u.rem_euclid(1.0));
-        x2.push(two_pi * (2.0 * u).rem_euclid(1.0));
+        x1.push(two_pi * (u - u.floor()));
+        x2.push(two_pi * (2.0 * u - (2.0 * u).floor()));
         let (s, c) = sin_cos_cycles(f_c * t);
         let e = Complex64::new(c, s);
         a_w.push(e * prep.w[j]);
         a_wy.push(e * prep.wy[j]);
         a_w2.push(e * e * prep.w[j]);
     }
-    let mut planner = rustfft::FftPlanner::<f64>::new();
-    let fft = planner.plan_fft_inverse(gridder.mr);
+    let fft = inverse_fft(gridder.mr);
+    let deconv = gridder.deconvolution(modes, kc);
     let ((g1, g2), g3) = rayon::join(
         || {
             let g = gridder.spread(&x1, &[&a_w, &a_wy]);
             let (ga, gb) = rayon::join(
-                || gridder.finish(&g[0], modes, kc, fft.as_ref()),
-                || gridder.finish(&g[1], modes, kc, fft.as_ref()),
+                || gridder.finish(&g[0], modes, kc, fft.as_ref(), &deconv),
+                || gridder.finish(&g[1], modes, kc, fft.as_ref(), &deconv),
             );
             (ga, gb)
         },
         || {
             let g = gridder.spread(&x2, &[&a_w2]);
-            gridder.finish(&g[0], modes, kc, fft.as_ref())
+            gridder.finish(&g[0], modes, kc, fft.as_ref(), &deconv)
         },
     );
     (0..grid.n)
@@ -720,19 +765,21 @@ pub fn false_alarm_probability(
     (-(-tau).exp_m1() + fap_single * (-tau).exp()).clamp(0.0, 1.0)
 }
 
-/// `ln Gamma(x)` for `x > 0`: Stirling's series at `x + 10` or above (truncation error below
-/// 1e-16 there, the next term being `1/(1188 x^9)`), shifted down by the recurrence.
+/// `ln Gamma(x)` for `x > 0`: Stirling's series (Bernoulli terms through `1/(1188 z^9)`) at
+/// `z = x + k >= 15`, shifted down by the recurrence. The first omitted term,
+/// `691/(360360 z^11)`, is below 2.2e-16 there.
 fn ln_gamma(x: f64) -> f64 {
     let mut shift = 0.0;
     let mut z = x;
-    while z < 10.0 {
+    while z < 15.0 {
         shift += z.ln();
         z += 1.0;
     }
     let inv = 1.0 / z;
     let inv2 = inv * inv;
-    let series =
-        inv * (1.0 / 12.0 - inv2 * (1.0 / 360.0 - inv2 * (1.0 / 1260.0 - inv2 * (1.0 / 1680.0))));
+    let series = inv
+        * (1.0 / 12.0
+            - inv2 * (1.0 / 360.0 - inv2 * (1.0 / 1260.0 - inv2 * (1.0 / 1680.0 - inv2 / 1188.0))));
     (z - 0.5) * z.ln() - z + 0.5 * (std::f64::consts::TAU).ln() + series - shift
 }
 
@@ -750,6 +797,79 @@ mod tests {
             fact *= n as f64;
         }
         assert!((ln_gamma(0.5) - std::f64::consts::PI.sqrt().ln()).abs() < 1e-14);
+    }
+
+    #[test]
+    fn sin_cos_cycles_matches_libm() {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(5);
+        let mut worst = 0.0f64;
+        for k in 0..200_000 {
+            // Cycles up to 1e4 (f t of the benchmarks is <= 2400), plus exact quarter cycles.
+            let x = if k < 64 {
+                k as f64 * 0.125
+            } else {
+                (rng.random::<f64>() - 0.5) * 2e4
+            };
+            let (s, c) = sin_cos_cycles(x);
+            let (s0, c0) = (std::f64::consts::TAU * (x - x.round())).sin_cos();
+            worst = worst.max((s - s0).abs()).max((c - c0).abs());
+        }
+        // Both are ~1 ulp of values <= 1 from the same reduced argument: 3 ulp of 1 covers both.
+        assert!(worst <= 3.0 * f64::EPSILON, "{worst:e}");
+    }
+
+    /// Every kernel this CPU can run gives the scalar kernel's sums: the SIMD kernels only reorder
+    /// the additions (8 or 4 lanes, then a horizontal sum) and fuse multiply-adds, a few eps of the
+    /// sums of 64 terms of magnitude <= 1 each; 37 frequencies exercise the odd remainder of the
+    /// two-frequency passes.
+    #[test]
+    fn simd_kernels_match_scalar_kernel() {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(9);
+        let n = 64;
+        let t: Vec<f64> = (0..n).map(|_| rng.random::<f64>() * 30.0 - 15.0).collect();
+        let w: Vec<f64> = (0..n).map(|_| rng.random::<f64>() / n as f64).collect();
+        let wy: Vec<f64> = w.iter().map(|w| w * (rng.random::<f64>() - 0.5)).collect();
+        let (sd, cd): (Vec<f64>, Vec<f64>) = t.iter().map(|&t| sin_cos_cycles(0.003 * t)).unzip();
+        let run = |kernel: &dyn Fn(Block<'_>, &mut [Sums])| {
+            let (mut s, mut c): (Vec<f64>, Vec<f64>) =
+                t.iter().map(|&t| sin_cos_cycles(1.7 * t)).unzip();
+            let mut out = vec![[0.0; 6]; 37];
+            let block = Block {
+                c: &mut c,
+                s: &mut s,
+                cd: &cd,
+                sd: &sd,
+                w: &w,
+                wy: &wy,
+            };
+            kernel(block, &mut out);
+            out
+        };
+        let reference = run(&|b, o| kernel_scalar(b, o));
+        let mut checked = 0;
+        #[cfg(target_arch = "x86_64")]
+        {
+            let compare = |out: Vec<Sums>| {
+                for (a, b) in out.iter().flatten().zip(reference.iter().flatten()) {
+                    assert!((a - b).abs() < 1e-14, "{a} vs {b}");
+                }
+            };
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                // SAFETY: feature detected.
+                compare(run(&|b, o| unsafe { kernel_avx512(b, o) }));
+                checked += 1;
+            }
+            if std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma")
+            {
+                // SAFETY: features detected.
+                compare(run(&|b, o| unsafe { kernel_avx2(b, o) }));
+                checked += 1;
+            }
+        }
+        println!("{checked} SIMD kernels checked against the scalar kernel");
     }
 
     #[test]

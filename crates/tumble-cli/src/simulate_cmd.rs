@@ -1,0 +1,100 @@
+//! `tumble simulate SCENARIO.toml --out DIR`: render a lightcurve.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result};
+use clap::Args;
+use tumble::rendering::{Scene, render};
+
+use crate::csvio::{csv_text, ensure_dir, write_atomic};
+use crate::plot::{self, Panel, Series};
+use crate::progress_bar::Bar;
+use crate::scenario::Scenario;
+
+#[derive(Args)]
+pub struct SimulateArgs {
+    /// Scenario file (TOML): [shape], [spin], [geometry], [scattering], [times], optional [render].
+    pub scenario: PathBuf,
+    /// Output folder: lightcurve.csv, lightcurve.png/.svg, scenario.resolved.toml.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+pub fn run_simulate(args: &SimulateArgs) -> Result<()> {
+    let text = std::fs::read_to_string(&args.scenario)
+        .with_context(|| format!("cannot read {}", args.scenario.display()))?;
+    let scenario = Scenario::parse(&text, &args.scenario)?;
+    let base = args
+        .scenario
+        .parent()
+        .map(PathBuf::from)
+        .unwrap_or_default();
+    let resolved = scenario
+        .resolve(&base)
+        .with_context(|| format!("{}", args.scenario.display()))?;
+    let scene = Scene {
+        mesh: &resolved.mesh,
+        state: &resolved.state,
+        geometry: &resolved.geometry,
+        law: &resolved.law,
+    };
+    let bar = Bar::new("rendering");
+    let lc = render(&scene, &resolved.times_days, resolved.path, &bar)?;
+    bar.finish();
+    ensure_dir(&args.out)?;
+    let rows = (0..lc.time_days.len()).map(|k| vec![lc.time_days[k], lc.flux[k], lc.mag[k]]);
+    write_atomic(
+        &args.out.join("lightcurve.csv"),
+        csv_text(&["time_days", "flux", "mag"], rows).as_bytes(),
+    )?;
+    let resolved_toml = format!(
+        "# tumble simulate: the scenario with every default filled in (regenerates the same lightcurve)\n{}",
+        resolved.scenario.to_toml()?
+    );
+    write_atomic(
+        &args.out.join("scenario.resolved.toml"),
+        resolved_toml.as_bytes(),
+    )?;
+    let p = resolved.state.periods();
+    plot::plot_panels(
+        &args.out.join("lightcurve"),
+        &[Panel {
+            title: format!(
+                "{} {}: P_phi_L = {:.4} d, P_psi = {:.4} d, P_phi_S = {:.4} d",
+                resolved.state.mode(),
+                args.scenario
+                    .file_name()
+                    .map(|n| n.to_string_lossy().into_owned())
+                    .unwrap_or_default(),
+                p.phi_l_days,
+                p.psi_days,
+                p.phi_s_days
+            ),
+            x_label: "time [days]",
+            y_label: "relative magnitude",
+            series: vec![Series {
+                label: "lightcurve",
+                x: &lc.time_days,
+                y: &lc.mag,
+                points: false,
+                color: plot::BLUE,
+            }],
+            markers: vec![],
+            invert_y: true,
+        }],
+    )?;
+    let (lo, hi) = lc
+        .mag
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &m| {
+            (a.min(m), b.max(m))
+        });
+    eprintln!(
+        "{} times, {} facets, amplitude {:.3} mag; wrote {}",
+        lc.time_days.len(),
+        resolved.mesh.len(),
+        hi - lo,
+        args.out.display()
+    );
+    Ok(())
+}

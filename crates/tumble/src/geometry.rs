@@ -1,0 +1,457 @@
+//! Observing geometry: where the Sun and the observer are, seen from the body, in the inertial
+//! frame of the dynamics (Z along the angular momentum M).
+//!
+//! Two forms:
+//! - [`Geometry::Fixed`]: constant unit vectors (from the body towards the observer and the Sun),
+//!   given directly or built from angles by [`Geometry::from_angles`];
+//! - [`Geometry::Ephemeris`]: heliocentric or barycentric position tables of the body, the observer
+//!   and the Sun (e.g. JPL Horizons VECTORS output, ecliptic J2000, AU, TDB), interpolated in time,
+//!   with light-time correction, and the direction of M in ecliptic coordinates, so real apparitions
+//!   can be modelled.
+//!
+//! Times: the lightcurve's time t (days) is the observer's; with an ephemeris the body is seen as it
+//! was at `t - tau(t)`, `tau = |r_obs(t) - r_body(t - tau)|/c`, and the rotation state is evaluated
+//! there ([`Geometry::at`] returns that emission time).
+
+use std::f64::consts::PI;
+
+/// Speed of light in AU/day (IAU 2012: c = 299792.458 km/s, 1 AU = 149597870.700 km).
+pub const C_AU_PER_DAY: f64 = 299_792.458 * 86_400.0 / 149_597_870.700;
+
+/// Errors of the geometry.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum GeometryError {
+    /// A direction is zero, not finite, or otherwise unusable.
+    #[error("{name} direction ({x}, {y}, {z}) must be a finite non-zero vector")]
+    InvalidDirection {
+        name: &'static str,
+        x: f64,
+        y: f64,
+        z: f64,
+    },
+    /// An angle is out of range.
+    #[error("{name} = {value_deg} deg is out of range: {reason}")]
+    InvalidAngle {
+        name: &'static str,
+        value_deg: f64,
+        reason: &'static str,
+    },
+    /// An ephemeris table cannot be used.
+    #[error("ephemeris {name}: {reason}")]
+    Ephemeris { name: String, reason: String },
+    /// A parse error in an ephemeris file.
+    #[error("{file}:{line}: {reason}")]
+    Parse {
+        file: String,
+        line: usize,
+        reason: String,
+    },
+    /// A time outside the ephemeris tables.
+    #[error("time {jd} (JD) is outside the ephemeris {name}, which covers [{first}, {last}]")]
+    OutOfRange {
+        name: String,
+        jd: f64,
+        first: f64,
+        last: f64,
+    },
+}
+
+fn norm(v: [f64; 3]) -> f64 {
+    (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
+}
+
+fn unit(name: &'static str, v: [f64; 3]) -> Result<[f64; 3], GeometryError> {
+    let n = norm(v);
+    if !(n.is_finite() && n > 0.0) {
+        return Err(GeometryError::InvalidDirection {
+            name,
+            x: v[0],
+            y: v[1],
+            z: v[2],
+        });
+    }
+    Ok([v[0] / n, v[1] / n, v[2] / n])
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// The geometry at one time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Directions {
+    /// Unit vector from the body to the observer, inertial frame.
+    pub observer: [f64; 3],
+    /// Unit vector from the body to the Sun, inertial frame.
+    pub sun: [f64; 3],
+    /// Phase angle (Sun-body-observer), rad.
+    pub phase_rad: f64,
+    /// Time at which the light left the body (days, the lightcurve's time axis); equals the
+    /// observation time for a fixed geometry.
+    pub emission_time_days: f64,
+    /// Body-observer and body-Sun distances in AU (1 for a fixed geometry).
+    pub observer_distance_au: f64,
+    pub sun_distance_au: f64,
+}
+
+/// Position table of one body: times (JD, TDB) and positions (AU), ascending in time.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct PositionTable {
+    pub name: String,
+    pub jd: Vec<f64>,
+    pub position_au: Vec<[f64; 3]>,
+}
+
+impl PositionTable {
+    /// Validate: at least two epochs, strictly increasing, finite.
+    pub fn new(
+        name: &str,
+        jd: Vec<f64>,
+        position_au: Vec<[f64; 3]>,
+    ) -> Result<PositionTable, GeometryError> {
+        let err = |reason: &str| GeometryError::Ephemeris {
+            name: name.to_string(),
+            reason: reason.to_string(),
+        };
+        if jd.len() != position_au.len() {
+            return Err(err("times and positions differ in number"));
+        }
+        if jd.len() < 2 {
+            return Err(err("needs at least two epochs to interpolate"));
+        }
+        if jd.windows(2).any(|w| w[1] <= w[0]) {
+            return Err(err("epochs must be strictly increasing"));
+        }
+        if jd.iter().any(|v| !v.is_finite()) || position_au.iter().flatten().any(|v| !v.is_finite())
+        {
+            return Err(err("non-finite value"));
+        }
+        Ok(PositionTable {
+            name: name.to_string(),
+            jd,
+            position_au,
+        })
+    }
+
+    /// Parse JPL Horizons VECTORS text output (positions between `$$SOE` and `$$EOE`; each record a
+    /// line starting with the JD followed by a line with X Y Z, or X = .. Y = .. Z = .. forms).
+    pub fn from_horizons(name: &str, text: &str) -> Result<PositionTable, GeometryError> {
+        let perr = |line: usize, reason: String| GeometryError::Parse {
+            file: name.to_string(),
+            line,
+            reason,
+        };
+        let mut inside = false;
+        let mut jd = Vec::new();
+        let mut pos = Vec::new();
+        let mut pending: Option<(usize, f64)> = None;
+        for (idx, raw) in text.lines().enumerate() {
+            let line = raw.trim();
+            let lineno = idx + 1;
+            if line.starts_with("$$SOE") {
+                inside = true;
+                continue;
+            }
+            if line.starts_with("$$EOE") {
+                break;
+            }
+            if !inside || line.is_empty() {
+                continue;
+            }
+            match pending {
+                None => {
+                    let first = line
+                        .split(|c: char| c.is_whitespace() || c == '=' || c == ',')
+                        .next()
+                        .unwrap_or("");
+                    let t: f64 = first.parse().map_err(|_| {
+                        perr(lineno, format!("expected a Julian date, found {first:?}"))
+                    })?;
+                    pending = Some((lineno, t));
+                }
+                Some((_, t)) => {
+                    // Accept "x y z" or "X = x Y = y Z = z" (and comma separated CSV output).
+                    let nums: Vec<f64> = line
+                        .replace(['=', ','], " ")
+                        .split_whitespace()
+                        .filter_map(|tok| tok.parse::<f64>().ok())
+                        .collect();
+                    if nums.len() < 3 {
+                        return Err(perr(lineno, "expected three coordinates X Y Z".into()));
+                    }
+                    jd.push(t);
+                    pos.push([nums[0], nums[1], nums[2]]);
+                    pending = None;
+                }
+            }
+        }
+        if let Some((line, _)) = pending {
+            return Err(perr(line, "epoch without coordinates".into()));
+        }
+        if !inside {
+            return Err(perr(
+                1,
+                "no $$SOE marker: not a Horizons VECTORS table".into(),
+            ));
+        }
+        PositionTable::new(name, jd, pos)
+    }
+
+    /// Position at `jd` by Lagrange interpolation on the (up to) four nearest epochs (cubic; with
+    /// three epochs, quadratic, as the tables of Mashchenko's code intend).
+    pub fn position_at(&self, jd: f64) -> Result<[f64; 3], GeometryError> {
+        let (first, last) = (self.jd[0], self.jd[self.jd.len() - 1]);
+        // Allow a little extrapolation (light time is at most minutes).
+        let slack = 0.02 * (last - first);
+        if !(jd >= first - slack && jd <= last + slack) {
+            return Err(GeometryError::OutOfRange {
+                name: self.name.clone(),
+                jd,
+                first,
+                last,
+            });
+        }
+        let n = self.jd.len();
+        let order = n.min(4);
+        let k = self.jd.partition_point(|&t| t < jd);
+        let start = k.saturating_sub(order / 2).min(n - order);
+        let idx = start..start + order;
+        let mut out = [0.0; 3];
+        for i in idx.clone() {
+            let mut w = 1.0;
+            for j in idx.clone() {
+                if j != i {
+                    w *= (jd - self.jd[j]) / (self.jd[i] - self.jd[j]);
+                }
+            }
+            for (o, p) in out.iter_mut().zip(&self.position_au[i]) {
+                *o += w * p;
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// An apparition: position tables and the direction of M in ecliptic coordinates.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct EphemerisGeometry {
+    pub body: PositionTable,
+    pub observer: PositionTable,
+    pub sun: PositionTable,
+    /// JD (TDB) of the lightcurve's t = 0.
+    pub epoch_jd: f64,
+    /// Ecliptic longitude and latitude of the angular momentum M, rad.
+    pub m_lambda_rad: f64,
+    pub m_beta_rad: f64,
+    /// Whether to correct for light time.
+    pub light_time: bool,
+}
+
+impl EphemerisGeometry {
+    /// Rows of the matrix taking ecliptic vectors to the inertial frame of the dynamics: Z along M,
+    /// `Y = unit(ecliptic pole x M)` (the node of the plane perpendicular to M on the ecliptic) and
+    /// `X = Y x Z`; for M at an ecliptic pole, Y is the ecliptic y axis.
+    pub fn ecliptic_to_inertial(&self) -> [[f64; 3]; 3] {
+        let (sl, cl) = self.m_lambda_rad.sin_cos();
+        let (sb, cb) = self.m_beta_rad.sin_cos();
+        let z = [cb * cl, cb * sl, sb];
+        // Y = unit(ecl_z x M) (the ascending direction), X = Y x Z; at the poles use ecliptic axes.
+        let ecl_z = [0.0, 0.0, 1.0];
+        let y = cross(ecl_z, z);
+        let ny = norm(y);
+        let y = if ny > 1e-12 {
+            [y[0] / ny, y[1] / ny, y[2] / ny]
+        } else {
+            [0.0, 1.0, 0.0]
+        };
+        let x = cross(y, z);
+        [x, y, z]
+    }
+
+    fn directions_at(&self, t_days: f64) -> Result<Directions, GeometryError> {
+        let rot = self.ecliptic_to_inertial();
+        let to_inertial = |v: [f64; 3]| [dot(rot[0], v), dot(rot[1], v), dot(rot[2], v)];
+        let jd_obs = self.epoch_jd + t_days;
+        let r_obs = self.observer.position_at(jd_obs)?;
+        // Light time by fixed-point iteration (converges geometrically, ratio v/c ~ 1e-4).
+        let mut jd_emit = jd_obs;
+        if self.light_time {
+            for _ in 0..4 {
+                let r_body = self.body.position_at(jd_emit)?;
+                let d = norm([
+                    r_obs[0] - r_body[0],
+                    r_obs[1] - r_body[1],
+                    r_obs[2] - r_body[2],
+                ]);
+                jd_emit = jd_obs - d / C_AU_PER_DAY;
+            }
+        }
+        let r_body = self.body.position_at(jd_emit)?;
+        let r_sun = self.sun.position_at(jd_emit)?;
+        let to_obs = [
+            r_obs[0] - r_body[0],
+            r_obs[1] - r_body[1],
+            r_obs[2] - r_body[2],
+        ];
+        let to_sun = [
+            r_sun[0] - r_body[0],
+            r_sun[1] - r_body[1],
+            r_sun[2] - r_body[2],
+        ];
+        let observer = unit("observer", to_inertial(to_obs))?;
+        let sun = unit("sun", to_inertial(to_sun))?;
+        Ok(Directions {
+            observer,
+            sun,
+            phase_rad: dot(observer, sun).clamp(-1.0, 1.0).acos(),
+            emission_time_days: jd_emit - self.epoch_jd,
+            observer_distance_au: norm(to_obs),
+            sun_distance_au: norm(to_sun),
+        })
+    }
+}
+
+/// Where the observer and the Sun are.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub enum Geometry {
+    /// Constant unit vectors (body to observer, body to Sun) in the inertial frame, Z along M.
+    Fixed { observer: [f64; 3], sun: [f64; 3] },
+    /// Time-varying from position tables, with light time.
+    Ephemeris(Box<EphemerisGeometry>),
+}
+
+impl Geometry {
+    /// A fixed geometry from two vectors (normalised here).
+    pub fn fixed(observer: [f64; 3], sun: [f64; 3]) -> Result<Geometry, GeometryError> {
+        Ok(Geometry::Fixed {
+            observer: unit("observer", observer)?,
+            sun: unit("sun", sun)?,
+        })
+    }
+
+    /// A fixed geometry from angles:
+    /// - `aspect_rad`: angle between M (+Z) and the line of sight to the observer, in [0, pi];
+    ///   the observer is put in the X-Z plane, `o = (sin aspect, 0, cos aspect)`;
+    /// - `phase_rad`: the phase angle (Sun-body-observer), in [0, pi);
+    /// - `sun_position_angle_rad`: the Sun's position angle about the line of sight, measured from
+    ///   the sky projection of M towards `o x M` (for M along the line of sight, from +X towards +Y).
+    pub fn from_angles(
+        aspect_rad: f64,
+        phase_rad: f64,
+        sun_position_angle_rad: f64,
+    ) -> Result<Geometry, GeometryError> {
+        let deg = |r: f64| r.to_degrees();
+        if !(aspect_rad.is_finite() && (0.0..=PI).contains(&aspect_rad)) {
+            return Err(GeometryError::InvalidAngle {
+                name: "aspect",
+                value_deg: deg(aspect_rad),
+                reason: "must be in [0, 180]",
+            });
+        }
+        if !(phase_rad.is_finite() && (0.0..PI).contains(&phase_rad)) {
+            return Err(GeometryError::InvalidAngle {
+                name: "phase",
+                value_deg: deg(phase_rad),
+                reason: "must be in [0, 180)",
+            });
+        }
+        if !sun_position_angle_rad.is_finite() {
+            return Err(GeometryError::InvalidAngle {
+                name: "sun_position_angle",
+                value_deg: deg(sun_position_angle_rad),
+                reason: "must be finite",
+            });
+        }
+        let (sa, ca) = aspect_rad.sin_cos();
+        let o = [sa, 0.0, ca];
+        // Sky-plane basis at the observer: u = projection of M (Z) perpendicular to o, v = o x u.
+        let zp = [-ca * sa, 0.0, 1.0 - ca * ca];
+        let u = if norm(zp) > 1e-12 {
+            unit("sky north", zp)?
+        } else {
+            [1.0, 0.0, 0.0]
+        };
+        let v = cross(o, u);
+        let (sp, cp) = phase_rad.sin_cos();
+        let (sq, cq) = sun_position_angle_rad.sin_cos();
+        let s = [0, 1, 2].map(|k| cp * o[k] + sp * (cq * u[k] + sq * v[k]));
+        Geometry::fixed(o, s)
+    }
+
+    /// The directions at observation time `t_days`.
+    pub fn at(&self, t_days: f64) -> Result<Directions, GeometryError> {
+        match self {
+            Geometry::Fixed { observer, sun } => Ok(Directions {
+                observer: *observer,
+                sun: *sun,
+                phase_rad: dot(*observer, *sun).clamp(-1.0, 1.0).acos(),
+                emission_time_days: t_days,
+                observer_distance_au: 1.0,
+                sun_distance_au: 1.0,
+            }),
+            Geometry::Ephemeris(e) => e.directions_at(t_days),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn angles_give_the_requested_geometry() {
+        for (aspect, phase, pa) in [
+            (0.3, 0.05, 1.0),
+            (PI / 2.0, 0.4, -2.0),
+            (0.0, 0.2, 0.5),
+            (PI, 0.1, 0.0),
+        ] {
+            let g = Geometry::from_angles(aspect, phase, pa).unwrap();
+            let d = g.at(0.0).unwrap();
+            assert!((d.observer[2].acos() - aspect).abs() < 1e-12);
+            assert!((d.phase_rad - phase).abs() < 1e-12);
+            assert!((norm(d.sun) - 1.0).abs() < 1e-15);
+        }
+        // Position angle 0 puts the Sun towards the projection of M (its z grows for aspect 90 deg).
+        let d = Geometry::from_angles(PI / 2.0, 0.3, 0.0)
+            .unwrap()
+            .at(0.0)
+            .unwrap();
+        assert!(d.sun[2] > 0.0 && d.sun[1].abs() < 1e-15);
+        assert!(Geometry::from_angles(4.0, 0.1, 0.0).is_err());
+        assert!(Geometry::from_angles(1.0, PI, 0.0).is_err());
+        assert!(Geometry::fixed([0.0; 3], [1.0, 0.0, 0.0]).is_err());
+    }
+
+    #[test]
+    fn lagrange_reproduces_polynomials() {
+        let jd: Vec<f64> = (0..6).map(|k| 2458000.0 + 2.0 * k as f64).collect();
+        let f = |t: f64| {
+            let x = t - 2458000.0;
+            [
+                1.0 + 0.1 * x - 0.01 * x * x + 0.001 * x * x * x,
+                2.0 - x,
+                0.5 * x * x,
+            ]
+        };
+        let tab =
+            PositionTable::new("cubic", jd.clone(), jd.iter().map(|&t| f(t)).collect()).unwrap();
+        for t in [2458000.3, 2458003.7, 2458009.9] {
+            let p = tab.position_at(t).unwrap();
+            let q = f(t);
+            for c in 0..3 {
+                assert!((p[c] - q[c]).abs() < 1e-12, "{t} {c}");
+            }
+        }
+        assert!(tab.position_at(2458100.0).is_err());
+    }
+}
