@@ -20,10 +20,15 @@
 //! **Paths.** [`RenderPath::Exact`] evaluates the law facet by facet in f64 in facet order (the
 //! reference). [`RenderPath::Fast`] lays the facets out as arrays (normals, areas), specialises
 //! the Lambert and Lommel-Seeliger sums into lane-parallel loops that the compiler vectorises
-//! (with AVX2 where the CPU has it, detected at run time), and runs times in parallel. Both paths
-//! use the same arithmetic (no fused multiply-add, fixed summation order per path), so each path
-//! gives the same result on every machine; they differ from each other by summation order only
-//! (relative ~1e-15 x sqrt(facets)), which `tests/rendering_*.rs` bounds.
+//! (AVX-512 or AVX2 with FMA where the CPU has them, detected at run time), and runs times in
+//! parallel. For Hapke at a constant phase angle of at least [`TABLE_MIN_PHASE_RAD`] the fast path
+//! tabulates `g = r/mu0` on a [`TABLE_SIZE`]^2 grid over (mu0, mu) once per run and interpolates it
+//! bilinearly ([`TABULATED_REL_TOL`] bounds the flux error against the exact path, measured in
+//! `tests/rendering_lightcurves.rs`); with a time-varying or smaller phase angle it takes the exact
+//! route (in parallel over times).
+//! Each path has a fixed summation order and uses `mul_add` identically in every kernel
+//! variant, so it gives the same bits on every machine; the two paths differ from each other by
+//! rounding only (relative ~1e-15 x sqrt(facets)), which `tests/rendering_*.rs` bounds.
 
 use rayon::prelude::*;
 
@@ -116,8 +121,10 @@ impl FacetArrays {
     }
 }
 
-/// Lane count of the vectorised sums (8 f64 = one AVX-512 register, two AVX2 registers).
-const LANES: usize = 8;
+/// Lane count of the vectorised sums: 16 f64 = two AVX-512 (four AVX2) registers of partial sums
+/// per time; with [`TIME_BLOCK`] times per pass there are enough independent accumulators to hide
+/// the latency of the additions.
+const LANES: usize = 16;
 
 #[derive(Clone, Copy)]
 enum Kernel {
@@ -127,11 +134,103 @@ enum Kernel {
     LommelSeeliger { scale: f64 },
 }
 
-/// `sum_f A mu0 mu` (Lambert) or `sum_f A mu0 mu/(mu0 + mu)` (Lommel-Seeliger) over lit, visible
-/// facets, in LANES parallel partial sums combined in a fixed order.
+/// Grid size of the reflectance table of the fast path (per axis, nodes at k/(N-1)).
+pub const TABLE_SIZE: usize = 512;
+
+/// Relative flux error of the tabulated path against the exact one. Bilinear interpolation of a
+/// smooth g has error h^2 |g''|/8 with h = 1/(N-1); but at phase angle alpha every lit, visible facet
+/// has |i - e| <= alpha, a band of width ~alpha about the diagonal mu0 = mu (which also carries the
+/// kink of Hapke's roughness branches), and cells straddling the band's edges interpolate towards
+/// values of geometrically impossible (mu0, mu) pairs. The error therefore grows like h/alpha at
+/// small phase. Measured (N = 512, C- and S-type, LAM and SAM lightcurves): 6.6e-5 at 0.5 deg,
+/// 3.7e-5 at 1 deg, 2.0e-5 at 2 deg, <= 5e-6 from 10 to 80 deg. Below [`TABLE_MIN_PHASE_RAD`] the
+/// fast path uses the exact route.
+pub const TABULATED_REL_TOL: f64 = 1e-4;
+
+/// Smallest phase angle (rad) at which the fast path tabulates the law (0.5 deg).
+pub const TABLE_MIN_PHASE_RAD: f64 = 0.5 * std::f64::consts::PI / 180.0;
+
+/// `g(mu0, mu) = r(mu0, mu)/mu0` on a grid at one phase angle.
+struct ReflectanceTable {
+    n: usize,
+    scale: f64,
+    g: Vec<f64>,
+}
+
+impl ReflectanceTable {
+    fn new(law: &crate::scattering::PhaseLaw, n: usize) -> ReflectanceTable {
+        // Nodes on the boundary are evaluated just inside it (r/mu0 has a finite limit there).
+        const INSIDE: f64 = 1e-9;
+        let node = |k: usize| (k as f64 / (n - 1) as f64).max(INSIDE);
+        let mut g = vec![0.0; n * n];
+        for i in 0..n {
+            let mu0 = node(i);
+            for j in 0..n {
+                g[i * n + j] = law.reflectance(mu0, node(j)) / mu0;
+            }
+        }
+        ReflectanceTable {
+            n,
+            scale: (n - 1) as f64,
+            g,
+        }
+    }
+
+    #[inline(always)]
+    fn g(&self, mu0: f64, mu: f64) -> f64 {
+        let x = mu0 * self.scale;
+        let y = mu * self.scale;
+        // mu0, mu in (0, 1]: the cell index is at most n - 2.
+        let i = (x as usize).min(self.n - 2);
+        let j = (y as usize).min(self.n - 2);
+        let fx = x - i as f64;
+        let fy = y - j as f64;
+        let row = i * self.n + j;
+        let (g00, g01) = (self.g[row], self.g[row + 1]);
+        let (g10, g11) = (self.g[row + self.n], self.g[row + self.n + 1]);
+        let a = g00 + fy * (g01 - g00);
+        let b = g10 + fy * (g11 - g10);
+        a + fx * (b - a)
+    }
+}
+
+/// `sum_f A mu0 mu g(mu0, mu)` over lit, visible facets with the table, fixed order.
+fn table_sum(fa: &FacetArrays, table: &ReflectanceTable, s: [f64; 3], o: [f64; 3]) -> f64 {
+    let mut acc = [0.0f64; 4];
+    for (k, (((nx, ny), nz), a)) in fa
+        .nx
+        .iter()
+        .zip(&fa.ny)
+        .zip(&fa.nz)
+        .zip(&fa.area)
+        .enumerate()
+    {
+        let mu0 = nx.mul_add(s[0], ny.mul_add(s[1], nz * s[2]));
+        let mu = nx.mul_add(o[0], ny.mul_add(o[1], nz * o[2]));
+        if mu0 > 0.0 && mu > 0.0 {
+            acc[k % 4] += a * mu0 * mu * table.g(mu0, mu);
+        }
+    }
+    (acc[0] + acc[2]) + (acc[1] + acc[3])
+}
+
+/// Times evaluated per pass over the facets: each facet's normal and area are loaded once for
+/// this many times, which keeps large meshes from being bound by memory bandwidth.
+const TIME_BLOCK: usize = 4;
+
+/// For each of TIME_BLOCK (Sun, observer) pairs, `sum_f A mu0 mu` (Lambert) or
+/// `sum_f A mu0 mu/(mu0 + mu)` (Lommel-Seeliger) over lit, visible facets, in LANES partial sums
+/// per time combined in a fixed order. The dot products use `mul_add` in every variant, so the
+/// FMA-capable kernels and the generic one (where `mul_add` is the correctly rounded software fma)
+/// give the same bits; a time's sum does not depend on which other times share its block.
 #[inline(always)]
-fn lane_sum(fa: &FacetArrays, s: [f64; 3], o: [f64; 3], ls: bool) -> f64 {
-    let mut acc = [0.0f64; LANES];
+fn lane_sum(
+    fa: &FacetArrays,
+    s: &[[f64; 3]; TIME_BLOCK],
+    o: &[[f64; 3]; TIME_BLOCK],
+    ls: bool,
+) -> [f64; TIME_BLOCK] {
+    let mut acc = [[0.0f64; LANES]; TIME_BLOCK];
     let chunks = fa.nx.len() / LANES;
     for c in 0..chunks {
         let base = c * LANES;
@@ -139,43 +238,76 @@ fn lane_sum(fa: &FacetArrays, s: [f64; 3], o: [f64; 3], ls: bool) -> f64 {
         let ny = &fa.ny[base..base + LANES];
         let nz = &fa.nz[base..base + LANES];
         let ar = &fa.area[base..base + LANES];
-        for l in 0..LANES {
-            let mu0 = nx[l] * s[0] + ny[l] * s[1] + nz[l] * s[2];
-            let mu = nx[l] * o[0] + ny[l] * o[1] + nz[l] * o[2];
-            let mu0p = mu0.max(0.0);
-            let mup = mu.max(0.0);
-            let term = if ls {
-                // Guard the 0/0 of unlit-and-invisible facets without a branch.
-                ar[l] * mu0p * mup / (mu0p + mup).max(f64::MIN_POSITIVE)
-            } else {
-                ar[l] * mu0p * mup
-            };
-            acc[l] += term;
+        for b in 0..TIME_BLOCK {
+            let (sb, ob) = (s[b], o[b]);
+            for l in 0..LANES {
+                let mu0 = nx[l].mul_add(sb[0], ny[l].mul_add(sb[1], nz[l] * sb[2]));
+                let mu = nx[l].mul_add(ob[0], ny[l].mul_add(ob[1], nz[l] * ob[2]));
+                let mu0p = mu0.max(0.0);
+                let mup = mu.max(0.0);
+                let term = if ls {
+                    // Guard the 0/0 of unlit-and-invisible facets without a branch.
+                    ar[l] * mu0p * mup / (mu0p + mup).max(f64::MIN_POSITIVE)
+                } else {
+                    ar[l] * mu0p * mup
+                };
+                acc[b][l] += term;
+            }
         }
     }
     // Pairwise, fixed order.
-    let mut w = LANES;
-    while w > 1 {
-        w /= 2;
-        for l in 0..w {
-            acc[l] += acc[l + w];
+    acc.map(|mut a| {
+        let mut w = LANES;
+        while w > 1 {
+            w /= 2;
+            for l in 0..w {
+                a[l] += a[l + w];
+            }
         }
-    }
-    acc[0]
+        a[0]
+    })
 }
 
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn lane_sum_avx2(fa: &FacetArrays, s: [f64; 3], o: [f64; 3], ls: bool) -> f64 {
+#[target_feature(enable = "avx512f,fma")]
+unsafe fn lane_sum_avx512(
+    fa: &FacetArrays,
+    s: &[[f64; 3]; TIME_BLOCK],
+    o: &[[f64; 3]; TIME_BLOCK],
+    ls: bool,
+) -> [f64; TIME_BLOCK] {
     lane_sum(fa, s, o, ls)
 }
 
-fn kernel_sum(fa: &FacetArrays, s: [f64; 3], o: [f64; 3], ls: bool) -> f64 {
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn lane_sum_avx2(
+    fa: &FacetArrays,
+    s: &[[f64; 3]; TIME_BLOCK],
+    o: &[[f64; 3]; TIME_BLOCK],
+    ls: bool,
+) -> [f64; TIME_BLOCK] {
+    lane_sum(fa, s, o, ls)
+}
+
+fn kernel_sum(
+    fa: &FacetArrays,
+    s: &[[f64; 3]; TIME_BLOCK],
+    o: &[[f64; 3]; TIME_BLOCK],
+    ls: bool,
+) -> [f64; TIME_BLOCK] {
     #[cfg(target_arch = "x86_64")]
     {
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports AVX2 (checked just above); the function only does
+        if std::arch::is_x86_feature_detected!("avx512f")
+            && std::arch::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: the CPU has AVX-512F and FMA (checked just above); the kernel only does
             // arithmetic on slices it bounds-checks.
+            return unsafe { lane_sum_avx512(fa, s, o, ls) };
+        }
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: as above, for AVX2 and FMA.
             return unsafe { lane_sum_avx2(fa, s, o, ls) };
         }
     }
@@ -205,25 +337,51 @@ fn flux_exact(scene: &Scene<'_>, t_days: f64) -> Result<(f64, f64), RenderError>
     Ok((sum / dist2, d.phase_rad))
 }
 
-fn flux_fast(
+/// Body-frame Sun and observer directions, inverse-square factor and phase angle at one time.
+fn body_frame(
     scene: &Scene<'_>,
-    fa: &FacetArrays,
-    kernel: Option<Kernel>,
     t_days: f64,
-) -> Result<(f64, f64), RenderError> {
-    let Some(kernel) = kernel else {
-        return flux_exact(scene, t_days);
-    };
+) -> Result<([f64; 3], [f64; 3], f64, f64), RenderError> {
     let d = scene.geometry.at(t_days)?;
     let r = scene.state.attitude(d.emission_time_days).matrix;
-    let s = mat_t_vec(&r, d.sun);
-    let o = mat_t_vec(&r, d.observer);
-    let sum = match kernel {
-        Kernel::Lambert { scale } => scale * kernel_sum(fa, s, o, false),
-        Kernel::LommelSeeliger { scale } => scale * kernel_sum(fa, s, o, true),
-    };
     let dist2 = (d.sun_distance_au * d.observer_distance_au).powi(2);
-    Ok((sum / dist2, d.phase_rad))
+    Ok((
+        mat_t_vec(&r, d.sun),
+        mat_t_vec(&r, d.observer),
+        dist2,
+        d.phase_rad,
+    ))
+}
+
+/// Fluxes of a run of times by the vectorised kernels, TIME_BLOCK times per pass over the facets.
+fn flux_fast_block(
+    scene: &Scene<'_>,
+    fa: &FacetArrays,
+    kernel: Kernel,
+    times: &[f64],
+) -> Vec<Result<(f64, f64), RenderError>> {
+    let (scale, ls) = match kernel {
+        Kernel::Lambert { scale } => (scale, false),
+        Kernel::LommelSeeliger { scale } => (scale, true),
+    };
+    let mut out = Vec::with_capacity(times.len());
+    for group in times.chunks(TIME_BLOCK) {
+        let frames: Vec<_> = group.iter().map(|&t| body_frame(scene, t)).collect();
+        // Unused slots of a short last group (and failed times) get a dummy direction.
+        let mut s = [[0.0; 3]; TIME_BLOCK];
+        let mut o = [[0.0; 3]; TIME_BLOCK];
+        for (b, f) in frames.iter().enumerate() {
+            if let Ok((sb, ob, _, _)) = f {
+                s[b] = *sb;
+                o[b] = *ob;
+            }
+        }
+        let sums = kernel_sum(fa, &s, &o, ls);
+        for (b, f) in frames.into_iter().enumerate() {
+            out.push(f.map(|(_, _, dist2, phase)| (scale * sums[b] / dist2, phase)));
+        }
+    }
+    out
 }
 
 /// Render the lightcurve at `times_days` (observation times).
@@ -262,13 +420,30 @@ pub fn render(
                 }),
                 _ => None,
             };
+            // Other laws: tabulate when the phase angle is the same at every time.
+            let table = match (kernel, scene.geometry) {
+                (None, Geometry::Fixed { .. }) => {
+                    let alpha = scene.geometry.at(times_days[0])?.phase_rad;
+                    (alpha >= TABLE_MIN_PHASE_RAD)
+                        .then(|| ReflectanceTable::new(&scene.law.at_phase(alpha), TABLE_SIZE))
+                }
+                _ => None,
+            };
             times_days
                 .par_chunks(CHUNK)
                 .flat_map_iter(|c| {
-                    let v: Vec<_> = c
-                        .iter()
-                        .map(|&t| flux_fast(scene, &fa, kernel, t))
-                        .collect();
+                    let v: Vec<_> = match (kernel, &table) {
+                        (Some(k), _) => flux_fast_block(scene, &fa, k, c),
+                        (None, Some(tab)) => c
+                            .iter()
+                            .map(|&t| {
+                                body_frame(scene, t).map(|(sb, ob, dist2, phase)| {
+                                    (table_sum(&fa, tab, sb, ob) / dist2, phase)
+                                })
+                            })
+                            .collect(),
+                        (None, None) => c.iter().map(|&t| flux_exact(scene, t)).collect(),
+                    };
                     progress.advance(c.len() as u64);
                     v
                 })

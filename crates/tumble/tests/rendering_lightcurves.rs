@@ -5,7 +5,7 @@ use std::f64::consts::PI;
 use tumble::dynamics::{Body, Mode, SpinState};
 use tumble::geometry::Geometry;
 use tumble::progress::NoProgress;
-use tumble::rendering::{Lightcurve, RenderPath, Scene, even_times, render};
+use tumble::rendering::{Lightcurve, RenderPath, Scene, TABULATED_REL_TOL, even_times, render};
 use tumble::scattering::{HapkeParams, ScatteringLaw};
 use tumble::shapes::Mesh;
 
@@ -194,8 +194,9 @@ fn ellipsoid_and_obj_export_agree() {
     }
 }
 
-/// The fast path against the exact path: Lambert and Lommel-Seeliger differ by summation order
-/// only (bounded by a few eps times sqrt(facets) relative), Hapke takes the exact route.
+/// The fast path against the exact path: Lambert and Lommel-Seeliger differ by rounding and
+/// summation order only (a few eps times sqrt(facets), relative); Hapke at a fixed phase angle is
+/// tabulated, within TABULATED_REL_TOL.
 #[test]
 fn fast_path_matches_exact() {
     let axes = [6.0, 5.0, 3.0];
@@ -212,12 +213,63 @@ fn fast_path_matches_exact() {
     ] {
         let exact = lc(&mesh, &state, &g, &law, &times, RenderPath::Exact);
         let fast = lc(&mesh, &state, &g, &law, &times, RenderPath::Fast);
-        for (e, f) in exact.flux.iter().zip(&fast.flux) {
-            assert!((e - f).abs() <= tol * e, "{law:?}: {e} vs {f}");
-        }
+        let tol = if matches!(law, ScatteringLaw::Hapke(_)) {
+            TABULATED_REL_TOL
+        } else {
+            tol
+        };
+        let worst = exact
+            .flux
+            .iter()
+            .zip(&fast.flux)
+            .map(|(e, f)| (e - f).abs() / e)
+            .fold(0.0, f64::max);
+        eprintln!("{law:?}: fast vs exact, max relative flux difference {worst:e}");
+        assert!(worst <= tol, "{law:?}: {worst:e} > {tol:e}");
         // Deterministic: the fast path gives the same bits twice (parallel over times only).
         let again = lc(&mesh, &state, &g, &law, &times, RenderPath::Fast);
         assert_eq!(fast.flux, again.flux);
+    }
+}
+
+/// The tabulated Hapke path over phase angles and presets (both modes).
+#[test]
+fn tabulated_hapke_accuracy() {
+    let axes = [6.0, 3.5, 3.0];
+    let mesh = Mesh::ellipsoid(axes, 24).unwrap();
+    let body = Body::from_semi_axes_km(axes).unwrap();
+    let times = even_times(0.0, 1.0, 0.01);
+    let mut worst = 0.0f64;
+    for (mode, p_phi, p_psi) in [(Mode::Lam, 0.317, 0.377), (Mode::Sam, 0.171, 0.613)] {
+        let state = SpinState::from_periods_l(&body, mode, p_phi, p_psi).unwrap();
+        for phase_deg in [0.0f64, 0.55, 1.0, 2.0, 10.0, 35.0, 80.0] {
+            let g = Geometry::from_angles(1.1, phase_deg.to_radians(), 0.8).unwrap();
+            for hp in [HapkeParams::c_type(), HapkeParams::s_type()] {
+                let law = ScatteringLaw::Hapke(hp);
+                let exact = lc(&mesh, &state, &g, &law, &times, RenderPath::Exact);
+                let fast = lc(&mesh, &state, &g, &law, &times, RenderPath::Fast);
+                let w = exact
+                    .flux
+                    .iter()
+                    .zip(&fast.flux)
+                    .map(|(e, f)| (e - f).abs() / e)
+                    .fold(0.0, f64::max);
+                eprintln!(
+                    "{mode} phase {phase_deg} deg w = {}: max relative flux error {w:e}",
+                    law_w(&law)
+                );
+                worst = worst.max(w);
+            }
+        }
+    }
+    eprintln!("tabulated Hapke: max relative flux error {worst:e}");
+    assert!(worst <= TABULATED_REL_TOL, "{worst:e}");
+}
+
+fn law_w(law: &ScatteringLaw) -> f64 {
+    match law {
+        ScatteringLaw::Hapke(h) => h.w,
+        _ => f64::NAN,
     }
 }
 

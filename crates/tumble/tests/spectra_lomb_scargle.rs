@@ -278,6 +278,12 @@ fn fast_matches_direct_on_random_data() {
                 "seed {seed} rel_tol {rel_tol}: {e_peak:e}"
             );
         }
+        // Tiny grids (the NUFFT grid's minimum size, the kernel wrapping around it).
+        for n_tiny in [1, 2, 3, 17] {
+            let tiny = FreqGrid::new(1.3, 0.1 / series.span_days(), n_tiny).unwrap();
+            let (e_peak, _) = fast_vs_direct(&series, &tiny, 1e-6);
+            assert!(e_peak <= 1e-6, "seed {seed} Nf {n_tiny}: {e_peak:e}");
+        }
         // The target of the issue: 1e-6 pointwise where the power is not negligible.
         let (_, e_point) = fast_vs_direct(&series, &grid, 1e-6);
         assert!(e_point <= 1e-6, "seed {seed}: pointwise {e_point:e}");

@@ -209,7 +209,8 @@ pub fn lomb_scargle(
         LsMethod::Fast { rel_tol } => fast_sums(&prep, grid, rel_tol),
     };
     let power = sums
-        .iter()
+        .par_iter()
+        .with_min_len(4096)
         .map(|s| {
             normalise(
                 chi2_reduction(s, prep.floating_mean),
@@ -525,6 +526,9 @@ struct Gridder {
     h: f64,
     /// `exp(-(l h)^2 / (4 tau))` for `l = -msp+1 ..= msp` (index `l + msp - 1`).
     e3: Vec<f64>,
+    inv_h: f64,
+    inv_4tau: f64,
+    h_over_2tau: f64,
 }
 
 fn smooth_size(min: usize) -> usize {
@@ -545,7 +549,8 @@ fn smooth_size(min: usize) -> usize {
 
 impl Gridder {
     fn new(modes: usize, msp: usize) -> Gridder {
-        let mr = smooth_size(2 * modes);
+        // At least twice the modes (oversampling 2) and room for the kernel to wrap only once.
+        let mr = smooth_size((2 * modes).max(4 * msp + 4));
         let r = mr as f64 / modes as f64;
         let m = modes as f64;
         let tau = std::f64::consts::PI * msp as f64 / (m * m * r * (r - 0.5));
@@ -562,17 +567,21 @@ impl Gridder {
             tau,
             h,
             e3,
+            inv_h: 1.0 / h,
+            inv_4tau: 1.0 / (4.0 * tau),
+            h_over_2tau: h / (2.0 * tau),
         }
     }
 
     /// Kernel weights of a point at `x` in `[0, 2 pi)`: returns the first padded cell index and
     /// fills `v` (length `2 msp`). Padded cell `q` is periodic cell `(q - msp) mod mr`.
-    #[inline]
+    #[inline(always)]
     fn weights(&self, x: f64, v: &mut [f64]) -> usize {
-        let m0 = ((x / self.h) as usize).min(self.mr - 1);
+        let m0 = ((x * self.inv_h) as usize).min(self.mr - 1);
         let delta = x - m0 as f64 * self.h;
-        let e1 = (-delta * delta / (4.0 * self.tau)).exp();
-        let e2 = (delta * self.h / (2.0 * self.tau)).exp();
+        let e1 = (-delta * delta * self.inv_4tau).exp();
+        let e2 = (delta * self.h_over_2tau).exp();
+        let inv = 1.0 / e2;
         // Factorised Gaussian (Greengard & Lee): exp(-(delta - l h)^2/4tau) = e1 e2^l e3(l).
         let msp = self.msp;
         let mut p = e1;
@@ -581,7 +590,6 @@ impl Gridder {
             p *= e2;
         }
         v[2 * msp - 1] = p * self.e3[2 * msp - 1];
-        let inv = 1.0 / e2;
         let mut p = e1 * inv;
         for l in 1..msp {
             v[msp - 1 - l] = p * self.e3[msp - 1 - l];
@@ -591,28 +599,49 @@ impl Gridder {
         m0 + 1
     }
 
-    /// Spreads the strengths of every point onto one padded grid per strength vector.
-    fn spread(&self, x: &[f64], strengths: &[&[Complex64]]) -> Vec<Vec<Complex64>> {
+    /// Spreads the points onto three padded grids: `(w, wy)` strengths at `x1` (one kernel
+    /// evaluation for both) and `w2` at `x2`.
+    fn spread(&self, pts: &[FastPoint]) -> [Vec<Complex64>; 3] {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: the CPU has the features `spread_avx2` is compiled for.
+            return unsafe { self.spread_avx2(pts) };
+        }
+        self.spread_generic(pts)
+    }
+
+    /// `spread_generic` compiled for AVX2 + FMA (vectorised cell updates and kernel series).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn spread_avx2(&self, pts: &[FastPoint]) -> [Vec<Complex64>; 3] {
+        self.spread_generic(pts)
+    }
+
+    #[inline(always)]
+    fn spread_generic(&self, pts: &[FastPoint]) -> [Vec<Complex64>; 3] {
         let width = 2 * self.msp;
-        let mut grids =
-            vec![vec![Complex64::new(0.0, 0.0); self.mr + 2 * self.msp + 1]; strengths.len()];
+        let len = self.mr + 2 * self.msp + 1;
+        let mut grids: [Vec<Complex64>; 3] = std::array::from_fn(|_| vec![Complex64::ZERO; len]);
         let mut v = vec![0.0; width];
-        for (j, &xj) in x.iter().enumerate() {
-            let q0 = self.weights(xj, &mut v);
-            for (g, st) in grids.iter_mut().zip(strengths) {
-                let c = st[j];
-                for (cell, &vl) in g[q0..q0 + width].iter_mut().zip(&v) {
-                    // Plain mul + add: `mul_add` is a libm call without the FMA target feature.
-                    cell.re += c.re * vl;
-                    cell.im += c.im * vl;
-                }
+        let add = |g: &mut [Complex64], c: Complex64, v: &[f64]| {
+            for (cell, &vl) in g.iter_mut().zip(v) {
+                // Plain mul + add: `mul_add` is a libm call without the FMA target feature.
+                cell.re += c.re * vl;
+                cell.im += c.im * vl;
             }
+        };
+        let [g1, g2, g3] = &mut grids;
+        for p in pts {
+            let q = self.weights(p.x1, &mut v);
+            add(&mut g1[q..q + width], p.a_w, &v);
+            add(&mut g2[q..q + width], p.a_wy, &v);
+            let q = self.weights(p.x2, &mut v);
+            add(&mut g3[q..q + width], p.a_w2, &v);
         }
         grids
     }
 
-    /// Folds a padded grid, transforms it, and returns `sum_j c_j exp(i m x_j)` for
-    /// `m = -kc .. modes - kc`.
     /// Deconvolution factors of modes `m = -kc .. modes - kc`: the trapezoid rule of the convolved
     /// density divided by the Gaussian's transform `2 sqrt(pi tau) exp(-m^2 tau)`, i.e.
     /// `F(m) = sqrt(pi/tau)/mr exp(m^2 tau) sum_p g_p e^{i m xi_p}`.
@@ -626,6 +655,8 @@ impl Gridder {
             .collect()
     }
 
+    /// Folds a padded grid, transforms it, and returns `sum_j c_j exp(i m x_j)` for
+    /// `m = -kc .. modes - kc`.
     fn finish(
         &self,
         padded: &[Complex64],
@@ -634,18 +665,26 @@ impl Gridder {
         fft: &dyn rustfft::Fft<f64>,
         deconv: &[f64],
     ) -> Vec<Complex64> {
-        let mr = self.mr;
-        let mut buf = vec![Complex64::new(0.0, 0.0); mr];
-        for (q, &val) in padded.iter().enumerate() {
-            buf[(q + mr - self.msp) % mr] += val;
+        let (mr, msp) = (self.mr, self.msp);
+        // Padded cell q is cell (q - msp) mod mr; mr > 2 msp + 1 (see `new`), so the two
+        // overhangs wrap once.
+        let mut buf = padded[msp..msp + mr].to_vec();
+        for (b, p) in buf[mr - msp..].iter_mut().zip(&padded[..msp]) {
+            *b += p;
+        }
+        for (b, p) in buf.iter_mut().zip(&padded[msp + mr..]) {
+            *b += p;
         }
         // Inverse direction: sum_p g_p exp(+2 pi i m p / mr).
-        fft.process(&mut buf);
-        (0..modes)
-            .map(|k| {
-                let m = k as i64 - kc as i64;
-                buf[m.rem_euclid(mr as i64) as usize] * deconv[k]
-            })
+        let mut scratch = vec![Complex64::ZERO; fft.get_inplace_scratch_len()];
+        fft.process_with_scratch(&mut buf, &mut scratch);
+        // Modes -kc..0 sit at the end of the FFT output, 0..modes-kc at its start.
+        let negative = buf[mr - kc..].iter();
+        let positive = buf[..modes - kc].iter();
+        negative
+            .chain(positive)
+            .zip(deconv)
+            .map(|(b, d)| b * d)
             .collect()
     }
 }
@@ -660,46 +699,66 @@ fn inverse_fft(len: usize) -> std::sync::Arc<dyn rustfft::Fft<f64>> {
     guard.plan_fft_inverse(len)
 }
 
+/// One point of the fast path: positions on the periodic NUFFT domain and strengths.
+struct FastPoint {
+    x1: f64,
+    x2: f64,
+    a_w: Complex64,
+    a_wy: Complex64,
+    a_w2: Complex64,
+}
+
+/// Points per parallel task of the fast path's preparation and spreading (each spreading task
+/// has its own grids, summed afterwards, so a few large tasks are best).
+const FAST_MIN_POINTS_PER_TASK: usize = 4096;
+
 fn fast_sums(prep: &Prepared, grid: &FreqGrid, rel_tol: f64) -> Vec<Sums> {
     let modes = grid.n.max(2);
     let kc = grid.n / 2;
     let gridder = Gridder::new(modes, fast_half_width(rel_tol));
     let f_c = grid.freq_cpd(kc);
     let two_pi = std::f64::consts::TAU;
-    // x_j = 2 pi df t_j (mod 2 pi); strengths carry the phase of the central frequency.
-    let n = prep.t_days.len();
-    let mut x1 = Vec::with_capacity(n);
-    let mut x2 = Vec::with_capacity(n);
-    let mut a_w = Vec::with_capacity(n);
-    let mut a_wy = Vec::with_capacity(n);
-    let mut a_w2 = Vec::with_capacity(n);
-    for j in 0..n {
-        let t = prep.t_days[j];
-        let u = grid.df_cpd * t;
-        x1.push(two_pi * (u - u.floor()));
-        x2.push(two_pi * (2.0 * u - (2.0 * u).floor()));
-        let (s, c) = sin_cos_cycles(f_c * t);
-        let e = Complex64::new(c, s);
-        a_w.push(e * prep.w[j]);
-        a_wy.push(e * prep.wy[j]);
-        a_w2.push(e * e * prep.w[j]);
-    }
+    // x = 2 pi df t (mod 2 pi) and 2x; strengths carry the phase of the central frequency f_c.
+    let pts: Vec<FastPoint> = (0..prep.t_days.len())
+        .into_par_iter()
+        .with_min_len(FAST_MIN_POINTS_PER_TASK)
+        .map(|j| {
+            let t = prep.t_days[j];
+            let u = grid.df_cpd * t;
+            let (s, c) = sin_cos_cycles(f_c * t);
+            let e = Complex64::new(c, s);
+            FastPoint {
+                x1: two_pi * (u - u.floor()),
+                x2: two_pi * (2.0 * u - (2.0 * u).floor()),
+                a_w: e * prep.w[j],
+                a_wy: e * prep.wy[j],
+                a_w2: e * e * prep.w[j],
+            }
+        })
+        .collect();
+    let tasks = rayon::current_num_threads()
+        .min(pts.len().div_ceil(FAST_MIN_POINTS_PER_TASK))
+        .max(1);
+    let per_task = pts.len().div_ceil(tasks);
+    let grids = pts
+        .par_chunks(per_task)
+        .map(|chunk| gridder.spread(chunk))
+        .reduce_with(|mut a, b| {
+            for (ga, gb) in a.iter_mut().zip(&b) {
+                for (x, y) in ga.iter_mut().zip(gb) {
+                    *x += y;
+                }
+            }
+            a
+        })
+        .expect("a series has at least one point");
     let fft = inverse_fft(gridder.mr);
     let deconv = gridder.deconvolution(modes, kc);
-    let ((g1, g2), g3) = rayon::join(
-        || {
-            let g = gridder.spread(&x1, &[&a_w, &a_wy]);
-            let (ga, gb) = rayon::join(
-                || gridder.finish(&g[0], modes, kc, fft.as_ref(), &deconv),
-                || gridder.finish(&g[1], modes, kc, fft.as_ref(), &deconv),
-            );
-            (ga, gb)
-        },
-        || {
-            let g = gridder.spread(&x2, &[&a_w2]);
-            gridder.finish(&g[0], modes, kc, fft.as_ref(), &deconv)
-        },
-    );
+    let spectra: Vec<Vec<Complex64>> = grids
+        .par_iter()
+        .map(|g| gridder.finish(g, modes, kc, fft.as_ref(), &deconv))
+        .collect();
+    let [g1, g2, g3] = [&spectra[0], &spectra[1], &spectra[2]];
     (0..grid.n)
         .map(|k| [g1[k].re, g1[k].im, g2[k].re, g2[k].im, g3[k].re, g3[k].im])
         .collect()
