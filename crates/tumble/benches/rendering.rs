@@ -33,8 +33,8 @@ fn bench_rendering(c: &mut Criterion) {
         ];
         for (name, law) in &laws {
             for path in [RenderPath::Fast, RenderPath::Exact] {
-                // The slow routes render a tenth of the times (throughput is per evaluation).
-                let slow = path == RenderPath::Exact || *name == "hapke_c";
+                // The slow route renders a tenth of the times (throughput is per evaluation).
+                let slow = path == RenderPath::Exact;
                 let ts = if slow { &times[..864] } else { &times[..] };
                 g.throughput(Throughput::Elements((mesh.len() * ts.len()) as u64));
                 let scene = Scene {

@@ -194,24 +194,76 @@ impl ReflectanceTable {
     }
 }
 
-/// `sum_f A mu0 mu g(mu0, mu)` over lit, visible facets with the table, fixed order.
+/// `sum_f A mu0 mu g(mu0, mu)` over lit, visible facets with the table, in LANES partial sums.
+/// Branch-free (unlit or invisible facets get weight 0 and a clamped, harmless table index), so
+/// the loop vectorises with gathers where the CPU has them.
+#[inline(always)]
 fn table_sum(fa: &FacetArrays, table: &ReflectanceTable, s: [f64; 3], o: [f64; 3]) -> f64 {
-    let mut acc = [0.0f64; 4];
-    for (k, (((nx, ny), nz), a)) in fa
-        .nx
-        .iter()
-        .zip(&fa.ny)
-        .zip(&fa.nz)
-        .zip(&fa.area)
-        .enumerate()
-    {
-        let mu0 = nx.mul_add(s[0], ny.mul_add(s[1], nz * s[2]));
-        let mu = nx.mul_add(o[0], ny.mul_add(o[1], nz * o[2]));
-        if mu0 > 0.0 && mu > 0.0 {
-            acc[k % 4] += a * mu0 * mu * table.g(mu0, mu);
+    let mut acc = [0.0f64; LANES];
+    let chunks = fa.nx.len() / LANES;
+    for c in 0..chunks {
+        let base = c * LANES;
+        for l in 0..LANES {
+            let k = base + l;
+            let (nx, ny, nz) = (fa.nx[k], fa.ny[k], fa.nz[k]);
+            let mu0 = nx
+                .mul_add(s[0], ny.mul_add(s[1], nz * s[2]))
+                .clamp(0.0, 1.0);
+            let mu = nx
+                .mul_add(o[0], ny.mul_add(o[1], nz * o[2]))
+                .clamp(0.0, 1.0);
+            acc[l] += fa.area[k] * mu0 * mu * table.g(mu0, mu);
         }
     }
-    (acc[0] + acc[2]) + (acc[1] + acc[3])
+    let mut w = LANES;
+    while w > 1 {
+        w /= 2;
+        for l in 0..w {
+            acc[l] += acc[l + w];
+        }
+    }
+    acc[0]
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,fma")]
+unsafe fn table_sum_avx512(
+    fa: &FacetArrays,
+    table: &ReflectanceTable,
+    s: [f64; 3],
+    o: [f64; 3],
+) -> f64 {
+    table_sum(fa, table, s, o)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn table_sum_avx2(
+    fa: &FacetArrays,
+    table: &ReflectanceTable,
+    s: [f64; 3],
+    o: [f64; 3],
+) -> f64 {
+    table_sum(fa, table, s, o)
+}
+
+fn table_kernel(fa: &FacetArrays, table: &ReflectanceTable, s: [f64; 3], o: [f64; 3]) -> f64 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f")
+            && std::arch::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: the CPU has AVX-512F and FMA (checked just above); arithmetic and
+            // bounds-checked loads only.
+            return unsafe { table_sum_avx512(fa, table, s, o) };
+        }
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: as above, for AVX2 and FMA.
+            return unsafe { table_sum_avx2(fa, table, s, o) };
+        }
+    }
+    table_sum(fa, table, s, o)
 }
 
 /// Times evaluated per pass over the facets: each facet's normal and area are loaded once for
@@ -438,7 +490,7 @@ pub fn render(
                             .iter()
                             .map(|&t| {
                                 body_frame(scene, t).map(|(sb, ob, dist2, phase)| {
-                                    (table_sum(&fa, tab, sb, ob) / dist2, phase)
+                                    (table_kernel(&fa, tab, sb, ob) / dist2, phase)
                                 })
                             })
                             .collect(),

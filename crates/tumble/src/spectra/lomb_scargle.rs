@@ -30,7 +30,9 @@
 //!   (Gaussian gridding with the fast exponential factorisation of Greengard & Lee 2004, SIAM Rev.
 //!   46, 443, oversampling 2): one transform for `C, S` and `YC, YS` (shared kernel), one at the
 //!   doubled phase for `C2, S2`. The spreading half-width follows from the requested `rel_tol`
-//!   (see [`fast_half_width`]); the tests check the power against the direct sums.
+//!   (see [`fast_half_width`]); the tests check the power against the direct sums. Points are
+//!   spread in parallel blocks (one set of grids per block, summed), the three FFTs (rustfft) run
+//!   in parallel.
 //!
 //! The false-alarm probability is Baluev's (2008, MNRAS 385, 1279, eq. 6) "alias-free" upper bound,
 //! as astropy's `method="baluev"`.
@@ -263,6 +265,18 @@ fn normalise(p: f64, prep: &Prepared, normalization: LsNormalization) -> f64 {
     }
 }
 
+/// The nearest integer to `x` (ties either way). `f64::round` is a libm call on baseline x86-64
+/// (no SSE4.1); adding and subtracting 1.5 * 2^52 rounds exactly in the FPU for |x| < 2^51.
+#[inline(always)]
+fn round_fast(x: f64) -> f64 {
+    const MAGIC: f64 = 6755399441055744.0; // 1.5 * 2^52
+    if x.abs() < 2251799813685248.0 {
+        (x + MAGIC) - MAGIC
+    } else {
+        x.round()
+    }
+}
+
 /// `(sin, cos)` of `2 pi x` for x in cycles, to ~1 ulp, without a libm call (the direct sums
 /// re-seed ~N Nf / RESEED_STEPS phasors; libm's `sin` + `cos` cost as much as the sums there).
 ///
@@ -271,8 +285,8 @@ fn normalise(p: f64, prep: &Prepared, normalization: LsNormalization) -> f64 {
 /// `x^17` and of cos to `x^16` are truncated below 6e-17 relative ((pi/4)^18/18!, (pi/4)^16/17!).
 #[inline]
 pub(crate) fn sin_cos_cycles(x: f64) -> (f64, f64) {
-    let r = x - x.round();
-    let q = (4.0 * r).round();
+    let r = x - round_fast(x);
+    let q = round_fast(4.0 * r);
     let a = std::f64::consts::TAU * (r - 0.25 * q);
     let z = a * a;
     // Nested Taylor forms: sin a = a (1 - z/(2 3) (1 - z/(4 5) (...))), likewise cos.
@@ -727,9 +741,14 @@ fn fast_sums(prep: &Prepared, grid: &FreqGrid, rel_tol: f64) -> Vec<Sums> {
             let u = grid.df_cpd * t;
             let (s, c) = sin_cos_cycles(f_c * t);
             let e = Complex64::new(c, s);
+            // Fractional parts in [0, 1] (1 only by rounding; `weights` clamps the cell).
+            let frac = |v: f64| {
+                let r = v - round_fast(v);
+                if r < 0.0 { r + 1.0 } else { r }
+            };
             FastPoint {
-                x1: two_pi * (u - u.floor()),
-                x2: two_pi * (2.0 * u - (2.0 * u).floor()),
+                x1: two_pi * frac(u),
+                x2: two_pi * frac(2.0 * u),
                 a_w: e * prep.w[j],
                 a_wy: e * prep.wy[j],
                 a_w2: e * e * prep.w[j],
