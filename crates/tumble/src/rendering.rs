@@ -203,7 +203,7 @@ fn table_sum(fa: &FacetArrays, table: &ReflectanceTable, s: [f64; 3], o: [f64; 3
     let chunks = fa.nx.len() / LANES;
     for c in 0..chunks {
         let base = c * LANES;
-        for l in 0..LANES {
+        for (l, a) in acc.iter_mut().enumerate() {
             let k = base + l;
             let (nx, ny, nz) = (fa.nx[k], fa.ny[k], fa.nz[k]);
             let mu0 = nx
@@ -212,7 +212,7 @@ fn table_sum(fa: &FacetArrays, table: &ReflectanceTable, s: [f64; 3], o: [f64; 3
             let mu = nx
                 .mul_add(o[0], ny.mul_add(o[1], nz * o[2]))
                 .clamp(0.0, 1.0);
-            acc[l] += fa.area[k] * mu0 * mu * table.g(mu0, mu);
+            *a += fa.area[k] * mu0 * mu * table.g(mu0, mu);
         }
     }
     let mut w = LANES;
