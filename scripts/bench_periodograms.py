@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Side-by-side Lomb-Scargle benchmark: astropy (fast, exact cython), nifty-ls, and tumble.
+"""Side-by-side Lomb-Scargle benchmark: astropy (method "fast" and the exact "cython"), nifty-ls
+(finufft backend), and tumble (direct and fast).
 
 Data: ../shared/bench-data/{small,large}.csv (t_days, mag, err; the README there is the answer key).
 Grid (the issue's): f = 0.01 + k df, df = 0.1/T, up to 20 c/d (Nf 5863 small, 23871 large).
@@ -110,7 +111,7 @@ def main():
 
         p = ls.power(freq, method="fast")
         sec = median_time(lambda: ls.power(freq, method="fast"), args.repeats)
-        rows.append((name, len(t), nf, "astropy fast (Press-Rybicki)", sec, acc(p)))
+        rows.append((name, len(t), nf, "astropy fast", sec, acc(p)))
         if nifty_ls is not None:
             def nifty():
                 return nifty_ls.lombscargle(t, y, dy, fmin=fmin, fmax=fmin + df * (nf - 1), Nf=nf,
