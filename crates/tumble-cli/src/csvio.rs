@@ -47,6 +47,9 @@ pub struct CsvColumns {
     /// Skip rows whose time, magnitude or error is empty or NaN (reported), instead of failing.
     #[arg(long)]
     pub skip_invalid: bool,
+    /// Read no error column even if there is one (e.g. a noiseless lightcurve with err = 0).
+    #[arg(long, conflicts_with = "err_col")]
+    pub ignore_errors: bool,
 }
 
 /// A series read from a file, with what was noticed on the way.
@@ -133,7 +136,11 @@ pub fn read_series(path: &Path, cols: &CsvColumns) -> Result<ReadSeries> {
                 headers
             )
         })?;
-    let e_col = find_col(&headers, &cols.err_col, &ERR_NAMES, "magnitude error", path)?;
+    let e_col = if cols.ignore_errors {
+        None
+    } else {
+        find_col(&headers, &cols.err_col, &ERR_NAMES, "magnitude error", path)?
+    };
     let time_col = headers[t_col].clone();
     let time_format =
         cols.time_format

@@ -313,7 +313,21 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
         max_peaks: args.max_peaks,
         ..PeakOptions::for_span(span)
     };
-    let wref = window.as_ref().map(|(g, p)| (g, p.as_slice()));
+    // The FFT's window (for flagging its sidelobes) is that of the even sampling; with a taper the
+    // sidelobes are suppressed and none is needed.
+    let fft_window = if args.method == Method::Fft && args.taper == TaperArg::None {
+        let wgrid = FreqGrid::new(0.0, grid.df_cpd, grid.n)?;
+        Some((
+            wgrid,
+            spectral_window(&series, &wgrid, SumMethod::Fast { rel_tol: 1e-9 })?.power(),
+        ))
+    } else {
+        None
+    };
+    let wref = window
+        .as_ref()
+        .or(fft_window.as_ref())
+        .map(|(g, p)| (g, p.as_slice()));
     let peaks = find_peaks(&grid, &power, wref, &peak_opts)?;
     write_atomic(
         &out("peaks.json"),
