@@ -8,7 +8,8 @@ use clap::{Args, ValueEnum};
 use serde_json::json;
 use tumble::spectra::{
     CleanOptions, FftOptions, FreqGrid, LombScargleOptions, LsMethod, Peak, PeakOptions, SumMethod,
-    Taper, clean, dirty_spectrum, fft_power_spectrum, find_peaks, lomb_scargle, spectral_window,
+    Taper, annotate_false_alarm, clean, dirty_spectrum, exponential_false_alarm,
+    fft_power_spectrum, find_peaks, lomb_scargle, spectral_window,
 };
 use tumble::timeseries::TimeSeries;
 
@@ -121,7 +122,7 @@ fn peaks_json(peaks: &[Peak]) -> serde_json::Value {
                 }
                 if let Some(a) = &p.alias_of {
                     v["alias_of"] = json!(a.parent_freq_cpd);
-                    v["alias_kind"] = json!(format!("{:?}", a.kind));
+                    v["alias_kind"] = serde_json::to_value(a.kind).unwrap_or_default();
                 }
                 v
             })
@@ -168,6 +169,13 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
     let resolution = 1.0 / span;
     let method = sum_method(args)?;
     let out = |name: &str| args.out.join(name);
+    let ls_opts = LombScargleOptions {
+        method: match method {
+            SumMethod::Direct => LsMethod::Direct,
+            SumMethod::Fast { rel_tol } => LsMethod::Fast { rel_tol },
+        },
+        ..LombScargleOptions::default()
+    };
     let (grid, power, amplitude, window, extra_panel): Computed = match args.method {
         Method::Fft => {
             let opts = FftOptions {
@@ -328,7 +336,18 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
         .as_ref()
         .or(fft_window.as_ref())
         .map(|(g, p)| (g, p.as_slice()));
-    let peaks = find_peaks(&grid, &power, wref, &peak_opts)?;
+    let mut peaks = find_peaks(&grid, &power, wref, &peak_opts)?;
+    match args.method {
+        Method::LombScargle => annotate_false_alarm(&mut peaks, &series, &grid, &ls_opts),
+        Method::Fft | Method::Dirty => {
+            let n_independent = ((grid.fmax_cpd() - grid.f0_cpd) * span).max(1.0);
+            for p in &mut peaks {
+                p.false_alarm = Some(exponential_false_alarm(p.snr, n_independent));
+            }
+        }
+        // CLEAN's restored spectrum has no simple noise statistics.
+        Method::Clean => {}
+    }
     write_atomic(
         &out("peaks.json"),
         serde_json::to_string_pretty(&peaks_json(&peaks))?.as_bytes(),

@@ -363,3 +363,37 @@ pub fn annotate_false_alarm(
         p.false_alarm = Some(false_alarm_probability(p.power, series, grid, opts));
     }
 }
+
+/// False-alarm estimate for a peak of a Fourier power spectrum (dirty or FFT) of data with
+/// Gaussian noise: noise power at one frequency is exponentially distributed, so with the local
+/// noise level measured as a *median* (as [`find_peaks`] does), `P(power > snr x median) = 2^-snr`;
+/// over `n_independent` independent frequencies (the number of resolution elements `(fmax - fmin) T`)
+/// the probability that noise alone makes at least one such peak is `1 - (1 - 2^-snr)^n`.
+/// An estimate, not a bound: gaps correlate neighbouring frequencies and the median of a window
+/// that holds other signals overestimates the noise. For Lomb-Scargle use
+/// [`annotate_false_alarm`] (Baluev 2008) instead.
+pub fn exponential_false_alarm(snr: f64, n_independent: f64) -> f64 {
+    if !(snr.is_finite() && n_independent.is_finite()) || n_independent < 1.0 {
+        return f64::NAN;
+    }
+    let single = (-snr * std::f64::consts::LN_2).exp();
+    // 1 - (1 - p)^n without cancellation for small p.
+    -(n_independent * (-single).ln_1p()).exp_m1()
+}
+
+#[cfg(test)]
+mod fap_tests {
+    use super::exponential_false_alarm;
+
+    #[test]
+    fn exponential_false_alarm_limits() {
+        // One frequency: exactly 2^-snr.
+        assert!((exponential_false_alarm(3.0, 1.0) - 0.125).abs() < 1e-15);
+        // Small p: n p.
+        let f = exponential_false_alarm(40.0, 1000.0);
+        assert!((f / (1000.0 * 2f64.powi(-40)) - 1.0).abs() < 1e-9);
+        // Many frequencies and a weak peak: certain.
+        assert!(exponential_false_alarm(1.0, 1e4) > 0.999_999);
+        assert!(exponential_false_alarm(f64::NAN, 10.0).is_nan());
+    }
+}
