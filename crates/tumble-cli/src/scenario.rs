@@ -146,9 +146,15 @@ impl Default for ScatteringSpec {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TimesSpec {
-    pub start_days: f64,
-    pub end_days: f64,
-    pub step_minutes: f64,
+    /// Evenly spaced ("ideal") times: start, end (inclusive) and step.
+    pub start_days: Option<f64>,
+    pub end_days: Option<f64>,
+    pub step_minutes: Option<f64>,
+    /// Or arbitrary times: a CSV file (relative to the scenario) with a header and a time column
+    /// (`time_days`, `t_days`, `time` or `t`, or the one named by `column`), in days on the
+    /// scenario's time axis.
+    pub file: Option<PathBuf>,
+    pub column: Option<String>,
 }
 
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
@@ -397,24 +403,30 @@ impl Scenario {
 
         // --- times ---
         let t = &self.times;
-        for (k, v) in [
-            ("times.start_days", t.start_days),
-            ("times.end_days", t.end_days),
-        ] {
-            if !v.is_finite() {
-                bail!("{k} must be finite, got {v}");
+        let times_days = match (&t.file, t.start_days, t.end_days, t.step_minutes) {
+            (Some(rel), None, None, None) => {
+                let file = base_dir.join(rel);
+                read_times(&file, t.column.as_deref())?
             }
-        }
-        positive("times.step_minutes", t.step_minutes)?;
-        if t.end_days < t.start_days {
-            bail!(
-                "times.end_days ({}) is before times.start_days ({})",
-                t.end_days,
-                t.start_days
-            );
-        }
-        let times_days =
-            tumble::rendering::even_times(t.start_days, t.end_days, t.step_minutes / 1440.0);
+            (None, start, end, step) => {
+                let start = start.context("times.start_days is required (or times.file)")?;
+                let end = end.context("times.end_days is required (or times.file)")?;
+                let step = step.context("times.step_minutes is required (or times.file)")?;
+                for (k, v) in [("times.start_days", start), ("times.end_days", end)] {
+                    if !v.is_finite() {
+                        bail!("{k} must be finite, got {v}");
+                    }
+                }
+                positive("times.step_minutes", step)?;
+                if end < start {
+                    bail!("times.end_days ({end}) is before times.start_days ({start})");
+                }
+                tumble::rendering::even_times(start, end, step / 1440.0)
+            }
+            _ => bail!(
+                "times: give start_days, end_days and step_minutes, or a file of times, not both"
+            ),
+        };
         const MAX_TIMES: usize = 50_000_000;
         if times_days.len() > MAX_TIMES {
             bail!(
@@ -449,4 +461,55 @@ impl Scenario {
     pub fn to_toml(&self) -> Result<String> {
         toml::to_string_pretty(self).context("serialising the resolved scenario")
     }
+}
+
+/// Times (days) from a CSV file with a header; errors name the file and line.
+fn read_times(file: &Path, column: Option<&str>) -> Result<Vec<f64>> {
+    let text = std::fs::read_to_string(file)
+        .with_context(|| format!("times.file: cannot read {}", file.display()))?;
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+    let (_, header) = lines
+        .next()
+        .with_context(|| format!("times.file {}: empty", file.display()))?;
+    let names: Vec<String> = header
+        .split(',')
+        .map(|h| h.trim().to_ascii_lowercase())
+        .collect();
+    let col = match column {
+        Some(c) => names
+            .iter()
+            .position(|n| *n == c.to_ascii_lowercase())
+            .with_context(|| format!("times.column: {} has no column {c:?}", file.display()))?,
+        None => ["time_days", "t_days", "time", "t"]
+            .iter()
+            .find_map(|w| names.iter().position(|n| n == w))
+            .with_context(|| {
+                format!(
+                    "times.file {}: no time column (name it with times.column)",
+                    file.display()
+                )
+            })?,
+    };
+    let mut out = Vec::new();
+    for (idx, line) in lines {
+        let raw = line.split(',').nth(col).map(str::trim).unwrap_or("");
+        let v: f64 = raw.parse().map_err(|_| {
+            anyhow!(
+                "{}:{}: time {raw:?} is not a number",
+                file.display(),
+                idx + 1
+            )
+        })?;
+        if !v.is_finite() {
+            bail!("{}:{}: time {v} is not finite", file.display(), idx + 1);
+        }
+        out.push(v);
+    }
+    if out.is_empty() {
+        bail!("times.file {}: no times", file.display());
+    }
+    Ok(out)
 }

@@ -190,6 +190,34 @@ step_minutes = 30.0
 }
 
 #[test]
+fn arbitrary_times_from_a_file() {
+    let dir = tempfile::tempdir().unwrap();
+    fs::write(
+        dir.path().join("t.csv"),
+        "time_days,other\n0.5,1\n0.25,2\n3.0,3\n",
+    )
+    .unwrap();
+    let text = ISSUE_SCENARIO.replace(
+        "start_days = 0.0\nend_days = 30.0\nstep_minutes = 5.0",
+        "file = \"t.csv\"",
+    );
+    let out = simulate(dir.path(), "f.toml", &text);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let rows = read_lightcurve(&dir.path().join("f.toml.out/lightcurve.csv"));
+    assert_eq!(
+        rows.iter().map(|r| r[0]).collect::<Vec<_>>(),
+        vec![0.5, 0.25, 3.0]
+    );
+    fs::write(dir.path().join("t.csv"), "time_days\n0.5\nsoon\n").unwrap();
+    let out = simulate(dir.path(), "f.toml", &text);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("t.csv:3"));
+}
+
+#[test]
 fn scenario_errors_name_the_key() {
     let dir = tempfile::tempdir().unwrap();
     let cases: [(&str, &str, &[&str]); 7] = [
