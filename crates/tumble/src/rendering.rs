@@ -225,47 +225,6 @@ fn table_sum(fa: &FacetArrays, table: &ReflectanceTable, s: [f64; 3], o: [f64; 3
     acc[0]
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,fma")]
-unsafe fn table_sum_avx512(
-    fa: &FacetArrays,
-    table: &ReflectanceTable,
-    s: [f64; 3],
-    o: [f64; 3],
-) -> f64 {
-    table_sum(fa, table, s, o)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn table_sum_avx2(
-    fa: &FacetArrays,
-    table: &ReflectanceTable,
-    s: [f64; 3],
-    o: [f64; 3],
-) -> f64 {
-    table_sum(fa, table, s, o)
-}
-
-fn table_kernel(fa: &FacetArrays, table: &ReflectanceTable, s: [f64; 3], o: [f64; 3]) -> f64 {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f")
-            && std::arch::is_x86_feature_detected!("fma")
-        {
-            // SAFETY: the CPU has AVX-512F and FMA (checked just above); arithmetic and
-            // bounds-checked loads only.
-            return unsafe { table_sum_avx512(fa, table, s, o) };
-        }
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-        {
-            // SAFETY: as above, for AVX2 and FMA.
-            return unsafe { table_sum_avx2(fa, table, s, o) };
-        }
-    }
-    table_sum(fa, table, s, o)
-}
-
 /// Times evaluated per pass over the facets: each facet's normal and area are loaded once for
 /// this many times, which keeps large meshes from being bound by memory bandwidth.
 const TIME_BLOCK: usize = 4;
@@ -320,51 +279,40 @@ fn lane_sum(
     })
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,fma")]
-unsafe fn lane_sum_avx512(
-    fa: &FacetArrays,
-    s: &[[f64; 3]; TIME_BLOCK],
-    o: &[[f64; 3]; TIME_BLOCK],
-    ls: bool,
-) -> [f64; TIME_BLOCK] {
-    lane_sum(fa, s, o, ls)
+/// Define `$name`, which runs the `#[inline(always)]` kernel `$kernel` compiled for AVX-512F+FMA
+/// or AVX2+FMA when the CPU has them (detected at run time), else for the baseline target. The
+/// kernels use `mul_add` explicitly and a fixed summation order, so every variant gives the same
+/// bits.
+macro_rules! simd_dispatch {
+    ($name:ident => $kernel:ident ($($arg:ident : $ty:ty),*) -> $ret:ty) => {
+        fn $name($($arg: $ty),*) -> $ret {
+            #[cfg(target_arch = "x86_64")]
+            {
+                #[target_feature(enable = "avx512f,fma")]
+                unsafe fn avx512($($arg: $ty),*) -> $ret {
+                    $kernel($($arg),*)
+                }
+                #[target_feature(enable = "avx2,fma")]
+                unsafe fn avx2($($arg: $ty),*) -> $ret {
+                    $kernel($($arg),*)
+                }
+                if std::arch::is_x86_feature_detected!("avx512f") && std::arch::is_x86_feature_detected!("fma") {
+                    // SAFETY: the CPU has AVX-512F and FMA (checked just above); the kernel does
+                    // arithmetic and bounds-checked loads only.
+                    return unsafe { avx512($($arg),*) };
+                }
+                if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+                    // SAFETY: as above, for AVX2 and FMA.
+                    return unsafe { avx2($($arg),*) };
+                }
+            }
+            $kernel($($arg),*)
+        }
+    };
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn lane_sum_avx2(
-    fa: &FacetArrays,
-    s: &[[f64; 3]; TIME_BLOCK],
-    o: &[[f64; 3]; TIME_BLOCK],
-    ls: bool,
-) -> [f64; TIME_BLOCK] {
-    lane_sum(fa, s, o, ls)
-}
-
-fn kernel_sum(
-    fa: &FacetArrays,
-    s: &[[f64; 3]; TIME_BLOCK],
-    o: &[[f64; 3]; TIME_BLOCK],
-    ls: bool,
-) -> [f64; TIME_BLOCK] {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f")
-            && std::arch::is_x86_feature_detected!("fma")
-        {
-            // SAFETY: the CPU has AVX-512F and FMA (checked just above); the kernel only does
-            // arithmetic on slices it bounds-checks.
-            return unsafe { lane_sum_avx512(fa, s, o, ls) };
-        }
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-        {
-            // SAFETY: as above, for AVX2 and FMA.
-            return unsafe { lane_sum_avx2(fa, s, o, ls) };
-        }
-    }
-    lane_sum(fa, s, o, ls)
-}
+simd_dispatch!(table_kernel => table_sum(fa: &FacetArrays, table: &ReflectanceTable, s: [f64; 3], o: [f64; 3]) -> f64);
+simd_dispatch!(kernel_sum => lane_sum(fa: &FacetArrays, s: &[[f64; 3]; TIME_BLOCK], o: &[[f64; 3]; TIME_BLOCK], ls: bool) -> [f64; TIME_BLOCK]);
 
 fn mat_t_vec(r: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
     [0, 1, 2].map(|j| r[0][j] * v[0] + r[1][j] * v[1] + r[2][j] * v[2])
