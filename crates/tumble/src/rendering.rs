@@ -194,28 +194,44 @@ impl ReflectanceTable {
     }
 }
 
-/// `sum_f A mu0 mu g(mu0, mu)` over lit, visible facets with the table, in LANES partial sums.
-/// Branch-free (unlit or invisible facets get weight 0 and a clamped, harmless table index), so
-/// the loop vectorises with gathers where the CPU has them.
+/// Partial sums of the table kernel: a smaller chunk than [`LANES`] skips dark or hidden parts
+/// of the body at a finer grain.
+const TABLE_LANES: usize = 8;
+
+/// `sum_f A mu0 mu g(mu0, mu)` over lit, visible facets with the table, in TABLE_LANES partial
+/// sums. Within a chunk it is branch-free (unlit or invisible facets get weight 0 and a clamped,
+/// harmless table index), so it vectorises with gathers; chunks with no lit, visible facet are
+/// skipped. The skip only drops exact zeros, so the sum is the same as without it.
 #[inline(always)]
 fn table_sum(fa: &FacetArrays, table: &ReflectanceTable, s: [f64; 3], o: [f64; 3]) -> f64 {
-    let mut acc = [0.0f64; LANES];
-    let chunks = fa.nx.len() / LANES;
+    let mut acc = [0.0f64; TABLE_LANES];
+    let chunks = fa.nx.len() / TABLE_LANES;
     for c in 0..chunks {
-        let base = c * LANES;
-        for (l, a) in acc.iter_mut().enumerate() {
+        let base = c * TABLE_LANES;
+        // Cosines first (vectorised); tessellations are spatially coherent, so whole chunks are
+        // often dark or hidden and skip the table lookups.
+        let mut mu0 = [0.0f64; TABLE_LANES];
+        let mut mu = [0.0f64; TABLE_LANES];
+        let mut any = false;
+        for l in 0..TABLE_LANES {
             let k = base + l;
             let (nx, ny, nz) = (fa.nx[k], fa.ny[k], fa.nz[k]);
-            let mu0 = nx
+            mu0[l] = nx
                 .mul_add(s[0], ny.mul_add(s[1], nz * s[2]))
                 .clamp(0.0, 1.0);
-            let mu = nx
+            mu[l] = nx
                 .mul_add(o[0], ny.mul_add(o[1], nz * o[2]))
                 .clamp(0.0, 1.0);
-            *a += fa.area[k] * mu0 * mu * table.g(mu0, mu);
+            any |= mu0[l] * mu[l] > 0.0;
+        }
+        if !any {
+            continue;
+        }
+        for (l, a) in acc.iter_mut().enumerate() {
+            *a += fa.area[base + l] * mu0[l] * mu[l] * table.g(mu0[l], mu[l]);
         }
     }
-    let mut w = LANES;
+    let mut w = TABLE_LANES;
     while w > 1 {
         w /= 2;
         for l in 0..w {
