@@ -79,7 +79,7 @@ pub enum DynamicsError {
     /// A requested period ratio is below the minimum that the mode admits for this shape.
     #[error(
         "{mode}: P_psi/P_phi_{convention} = {ratio:.9} is below the minimum {min_ratio:.9} that this \
-         shape admits ({bound}) by {shortfall:.3e}; reached only by principal-axis rotation"
+         shape admits ({bound}) by {shortfall:.3e} (the minimum is principal-axis rotation)"
     )]
     RatioBelowBound {
         mode: Mode,
