@@ -5,14 +5,18 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod csvio;
+mod identify_cmd;
 mod observe_cmd;
 mod plot;
 mod progress_bar;
+mod reproduce_cmd;
 mod scenario;
 mod simulate_cmd;
 mod spectrum_cmd;
 mod spin;
+use identify_cmd::{IdentifyArgs, run_identify};
 use observe_cmd::{ObserveArgs, run_observe};
+use reproduce_cmd::{ReproduceArgs, run_reproduce};
 use simulate_cmd::{SimulateArgs, run_simulate};
 use spectrum_cmd::{SpectrumArgs, run_spectrum};
 use spin::{SpinArgs, run_spin, run_table1};
@@ -30,15 +34,19 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Regenerate the paper's Section 3 (Tables 1-2, Figures 1-6, report.html) on built-in defaults.
+    Reproduce(ReproduceArgs),
+    /// Name spectral peaks as n/P_phi + m/P_psi in both conventions (the paper's Table 2 labels).
+    Identify(IdentifyArgs),
     /// Solve a torque-free spin state and print its component periods in both conventions.
     Spin(SpinArgs),
-    /// The four rotation states of the paper's Table 1, solved from their L-convention periods.
     /// Render the lightcurve of a scenario (shape, spin, geometry, scattering law, times).
     Simulate(SimulateArgs),
     /// Spectrum of a time series (fft, dirty, clean, lomb-scargle) with peaks and a plot.
     Spectrum(SpectrumArgs),
     /// Apply an observing run (nightly windows, random losses, Gaussian noise) to a lightcurve CSV.
     Observe(ObserveArgs),
+    /// The four rotation states of the paper's Table 1, solved from their L-convention periods.
     Table1 {
         /// Print JSON (a list of objects) instead of a table.
         #[arg(long)]
@@ -50,6 +58,8 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Spin(args) => run_spin(&args),
+        Command::Reproduce(args) => run_reproduce(&args),
+        Command::Identify(args) => run_identify(&args),
         Command::Table1 { json } => run_table1(json),
         Command::Observe(args) => run_observe(&args),
         Command::Spectrum(args) => run_spectrum(&args),

@@ -15,6 +15,9 @@
 
 use std::f64::consts::PI;
 
+/// How far before a table's first epoch an emission time may fall (light time up to ~170 AU).
+pub const LIGHT_TIME_MARGIN_DAYS: f64 = 1.0;
+
 /// Speed of light in AU/day (IAU 2012: c = 299792.458 km/s, 1 AU = 149597870.700 km).
 pub const C_AU_PER_DAY: f64 = 299_792.458 * 86_400.0 / 149_597_870.700;
 
@@ -103,8 +106,9 @@ pub struct Directions {
     pub sun_distance_au: f64,
 }
 
-/// Position table of one body: times (JD, TDB) and positions (AU), ascending in time.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+/// Position table of one body: times (JD, TDB) and positions (AU), ascending in time. Built only
+/// through [`PositionTable::new`] or [`PositionTable::from_horizons`], which validate it.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct PositionTable {
     pub name: String,
     pub jd: Vec<f64>,
@@ -142,13 +146,29 @@ impl PositionTable {
         })
     }
 
-    /// Parse JPL Horizons VECTORS text output (positions between `$$SOE` and `$$EOE`; each record a
-    /// line starting with the JD followed by a line with X Y Z, or X = .. Y = .. Z = .. forms).
+    /// Parse JPL Horizons VECTORS text output: the records between `$$SOE` and `$$EOE`, in the
+    /// text layout (a line with the JD, then a line with X Y Z or `X = .. Y = .. Z = ..`, then
+    /// optional `VX`/`LT` lines, which are skipped) or the CSV layout (`JD, date, X, Y, Z, ...` on
+    /// one line). Positions in km (`Output units : KM...`) are converted to AU.
     pub fn from_horizons(name: &str, text: &str) -> Result<PositionTable, GeometryError> {
         let perr = |line: usize, reason: String| GeometryError::Parse {
             file: name.to_string(),
             line,
             reason,
+        };
+        let km = text.lines().any(|l| {
+            let l = l.trim_start();
+            l.starts_with("Output units")
+                && l.split(':')
+                    .nth(1)
+                    .is_some_and(|u| u.trim_start().to_ascii_uppercase().starts_with("KM"))
+        });
+        let unit = if km { 1.0 / 149_597_870.700 } else { 1.0 };
+        let numbers = |s: &str| -> Vec<f64> {
+            s.replace(['=', ','], " ")
+                .split_whitespace()
+                .filter_map(|tok| tok.parse::<f64>().ok())
+                .collect()
         };
         let mut inside = false;
         let mut jd = Vec::new();
@@ -167,29 +187,59 @@ impl PositionTable {
             if !inside || line.is_empty() {
                 continue;
             }
+            if line.contains(',') {
+                // CSV layout: JD, calendar date, X, Y, Z[, VX, ...].
+                let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+                let t: f64 = fields[0].parse().map_err(|_| {
+                    perr(
+                        lineno,
+                        format!("expected a Julian date, found {:?}", fields[0]),
+                    )
+                })?;
+                let xyz: Vec<f64> = fields
+                    .iter()
+                    .skip(2)
+                    .take(3)
+                    .filter_map(|f| f.parse::<f64>().ok())
+                    .collect();
+                if xyz.len() < 3 {
+                    return Err(perr(
+                        lineno,
+                        "expected JD, date, X, Y, Z in a CSV record".into(),
+                    ));
+                }
+                jd.push(t);
+                pos.push([xyz[0] * unit, xyz[1] * unit, xyz[2] * unit]);
+                continue;
+            }
             match pending {
                 None => {
+                    // Velocity and light-time lines of VEC_TABLE >= 2 follow the positions.
+                    if line.starts_with(|c: char| c.is_ascii_alphabetic()) && !line.starts_with('X')
+                    {
+                        continue;
+                    }
                     let first = line
-                        .split(|c: char| c.is_whitespace() || c == '=' || c == ',')
+                        .split(|c: char| c.is_whitespace() || c == '=')
                         .next()
                         .unwrap_or("");
-                    let t: f64 = first.parse().map_err(|_| {
-                        perr(lineno, format!("expected a Julian date, found {first:?}"))
-                    })?;
-                    pending = Some((lineno, t));
+                    match first.parse::<f64>() {
+                        Ok(t) => pending = Some((lineno, t)),
+                        Err(_) => {
+                            return Err(perr(
+                                lineno,
+                                format!("expected a Julian date, found {first:?}"),
+                            ));
+                        }
+                    }
                 }
                 Some((_, t)) => {
-                    // Accept "x y z" or "X = x Y = y Z = z" (and comma separated CSV output).
-                    let nums: Vec<f64> = line
-                        .replace(['=', ','], " ")
-                        .split_whitespace()
-                        .filter_map(|tok| tok.parse::<f64>().ok())
-                        .collect();
+                    let nums = numbers(line);
                     if nums.len() < 3 {
                         return Err(perr(lineno, "expected three coordinates X Y Z".into()));
                     }
                     jd.push(t);
-                    pos.push([nums[0], nums[1], nums[2]]);
+                    pos.push([nums[0] * unit, nums[1] * unit, nums[2] * unit]);
                     pending = None;
                 }
             }
@@ -209,10 +259,15 @@ impl PositionTable {
     /// Position at `jd` by Lagrange interpolation on the (up to) four nearest epochs (cubic; with
     /// three epochs, quadratic, as the tables of Mashchenko's code intend).
     pub fn position_at(&self, jd: f64) -> Result<[f64; 3], GeometryError> {
-        let (first, last) = (self.jd[0], self.jd[self.jd.len() - 1]);
-        // Allow a little extrapolation (light time is at most minutes).
-        let slack = 0.02 * (last - first);
-        if !(jd >= first - slack && jd <= last + slack) {
+        let (Some(&first), Some(&last)) = (self.jd.first(), self.jd.last()) else {
+            return Err(GeometryError::Ephemeris {
+                name: self.name.clone(),
+                reason: "empty table".into(),
+            });
+        };
+        // Emission times precede the observation by the light time: allow up to
+        // LIGHT_TIME_MARGIN_DAYS before the table, and nothing after it.
+        if !(jd >= first - LIGHT_TIME_MARGIN_DAYS && jd <= last) {
             return Err(GeometryError::OutOfRange {
                 name: self.name.clone(),
                 jd,
@@ -242,7 +297,7 @@ impl PositionTable {
 }
 
 /// An apparition: position tables and the direction of M in ecliptic coordinates.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct EphemerisGeometry {
     pub body: PositionTable,
     pub observer: PositionTable,
@@ -281,6 +336,18 @@ impl EphemerisGeometry {
         let rot = self.ecliptic_to_inertial();
         let to_inertial = |v: [f64; 3]| [dot(rot[0], v), dot(rot[1], v), dot(rot[2], v)];
         let jd_obs = self.epoch_jd + t_days;
+        // The observation time itself must lie inside every table (no extrapolation).
+        for table in [&self.observer, &self.body, &self.sun] {
+            let (first, last) = (table.jd[0], table.jd[table.jd.len() - 1]);
+            if !(jd_obs >= first && jd_obs <= last) {
+                return Err(GeometryError::OutOfRange {
+                    name: table.name.clone(),
+                    jd: jd_obs,
+                    first,
+                    last,
+                });
+            }
+        }
         let r_obs = self.observer.position_at(jd_obs)?;
         // Light time by fixed-point iteration (converges geometrically, ratio v/c ~ 1e-4).
         let mut jd_emit = jd_obs;
@@ -320,8 +387,9 @@ impl EphemerisGeometry {
     }
 }
 
-/// Where the observer and the Sun are.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+/// Where the observer and the Sun are. Build the fixed form with [`Geometry::fixed`] or
+/// [`Geometry::from_angles`], which normalise and check the vectors.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub enum Geometry {
     /// Constant unit vectors (body to observer, body to Sun) in the inertial frame, Z along M.
     Fixed { observer: [f64; 3], sun: [f64; 3] },

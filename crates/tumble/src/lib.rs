@@ -25,6 +25,7 @@ pub mod progress;
 pub mod rendering;
 pub mod scattering;
 pub mod shapes;
+pub mod signatures;
 pub mod spectra;
 pub mod timeseries;
 pub mod tolerances;
