@@ -55,8 +55,11 @@ pub const GEOMETRIES: [(&str, f64, f64); 4] = [
 ];
 pub const PHASE_DEG: f64 = 2.0;
 
-/// (case id, mode, shape number, semi-axes km, P_phi_L, P_psi_L days, geometry index): Table 1.
-pub const CASES: [(&str, Mode, u8, [f64; 3], f64, f64, usize); 8] = [
+/// (case id, mode, shape number, semi-axes km, P_phi_L, P_psi_L days, geometry index).
+type CaseSpec = (&'static str, Mode, u8, [f64; 3], f64, f64, usize);
+
+/// Table 1 of the paper.
+pub const CASES: [CaseSpec; 8] = [
     ("lam1", Mode::Lam, 1, [6.0, 5.0, 3.0], 0.171, 0.493, 1),
     ("lam2", Mode::Lam, 1, [6.0, 5.0, 3.0], 0.171, 0.493, 3),
     ("lam3", Mode::Lam, 2, [6.0, 3.5, 3.0], 0.317, 0.377, 1),
@@ -439,7 +442,9 @@ fn write_outputs(out: &Path, results: &[CaseResult], args: &ReproduceArgs) -> Re
         plot::plot_panels(&fig_dir.join(format!("figure{n_ideal}")), &ideal_panels)?;
         // Figures 3-4: the first three days of the observations over the ideal curve.
         let window = 3.0;
-        let obs_data: Vec<(Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>)> = cases
+        // (ideal t, ideal mag, observed t, observed mag) within the window.
+        type Curves = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>);
+        let obs_data: Vec<Curves> = cases
             .iter()
             .map(|r| {
                 let (it, im): (Vec<f64>, Vec<f64>) = r
