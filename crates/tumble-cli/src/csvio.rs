@@ -104,6 +104,8 @@ fn find_col(
 pub fn read_series(path: &Path, cols: &CsvColumns) -> Result<ReadSeries> {
     let text =
         fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    // Spreadsheets write a UTF-8 byte-order mark before the header.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
     // Skip comment lines but keep line numbers for messages.
     let mut lines = text
         .lines()
@@ -112,11 +114,7 @@ pub fn read_series(path: &Path, cols: &CsvColumns) -> Result<ReadSeries> {
     let Some((header_line, header)) = lines.next() else {
         bail!("{}: no header line (and no data)", path.display());
     };
-    let split = |l: &str| -> Vec<String> {
-        l.split(',')
-            .map(|f| f.trim().trim_matches('"').to_string())
-            .collect()
-    };
+    let split = split_csv_line;
     let headers = split(header);
     let t_col =
         find_col(&headers, &cols.time_col, &TIME_NAMES, "time", path)?.ok_or_else(|| {
@@ -249,6 +247,28 @@ pub fn read_series(path: &Path, cols: &CsvColumns) -> Result<ReadSeries> {
         skipped_rows,
         was_unsorted,
     })
+}
+
+/// Split one CSV line into trimmed fields, honouring double quotes (a quoted field may contain
+/// commas, and `""` inside quotes is a literal quote).
+pub fn split_csv_line(line: &str) -> Vec<String> {
+    let mut fields = Vec::new();
+    let mut cur = String::new();
+    let mut quoted = false;
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '"' if quoted && chars.peek() == Some(&'"') => {
+                cur.push('"');
+                chars.next();
+            }
+            '"' => quoted = !quoted,
+            ',' if !quoted => fields.push(std::mem::take(&mut cur).trim().to_string()),
+            _ => cur.push(c),
+        }
+    }
+    fields.push(cur.trim().to_string());
+    fields
 }
 
 /// Write a file whole or not at all: to a temporary file in the same folder, then rename.

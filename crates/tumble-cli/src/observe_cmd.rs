@@ -12,7 +12,8 @@ use crate::csvio::{CsvColumns, csv_text, read_series, write_atomic};
 pub struct ObserveArgs {
     /// Lightcurve CSV (e.g. the lightcurve.csv of `tumble simulate`, or any time series).
     pub input: PathBuf,
-    /// Output CSV with columns time_days, mag, mag_err.
+    /// Output CSV with columns time_days, mag, mag_err (mag_err left out for a noiseless run of a
+    /// series without errors).
     #[arg(long)]
     pub out: PathBuf,
     #[command(flatten)]
@@ -71,7 +72,15 @@ fn read_windows(path: &PathBuf) -> Result<Vec<(f64, f64)>> {
                 )
             })
         };
-        out.push((parse(0, "start_days")?, parse(1, "end_days")?));
+        let (start, end) = (parse(0, "start_days")?, parse(1, "end_days")?);
+        if !(start.is_finite() && end.is_finite() && start < end) {
+            bail!(
+                "{}:{}: window [{start}, {end}] must have start_days < end_days",
+                path.display(),
+                idx + 1
+            );
+        }
+        out.push((start, end));
     }
     if out.is_empty() {
         bail!("{}: no windows", path.display());
@@ -94,20 +103,19 @@ pub fn run_observe(args: &ObserveArgs) -> Result<()> {
     let observed = run
         .apply(&input.series)
         .with_context(|| format!("observing {}", args.input.display()))?;
-    let err = observed
-        .mag_err()
-        .map(<[f64]>::to_vec)
-        .unwrap_or_else(|| vec![f64::NAN; observed.len()]);
-    let rows = observed
-        .t_days()
-        .iter()
-        .zip(observed.mag())
-        .zip(&err)
-        .map(|((t, m), e)| vec![*t, *m, *e]);
-    write_atomic(
-        &args.out,
-        csv_text(&["time_days", "mag", "mag_err"], rows).as_bytes(),
-    )?;
+    // Without noise and without input errors there is no error column to write.
+    let text = match observed.mag_err() {
+        Some(err) => {
+            let rows =
+                (0..observed.len()).map(|k| vec![observed.t_days()[k], observed.mag()[k], err[k]]);
+            csv_text(&["time_days", "mag", "mag_err"], rows)
+        }
+        None => {
+            let rows = (0..observed.len()).map(|k| vec![observed.t_days()[k], observed.mag()[k]]);
+            csv_text(&["time_days", "mag"], rows)
+        }
+    };
+    write_atomic(&args.out, text.as_bytes())?;
     eprintln!(
         "kept {} of {} points (seed {}); wrote {}",
         observed.len(),

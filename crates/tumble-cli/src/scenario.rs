@@ -220,6 +220,8 @@ impl Scenario {
                     .clone()
                     .with_context(|| format!("shape.path is required for kind = \"{kind}\""))?;
                 let file = base_dir.join(&rel);
+                // The resolved scenario is written elsewhere: keep an absolute path in it.
+                self.shape.path = Some(absolute(&file));
                 let text = std::fs::read_to_string(&file)
                     .with_context(|| format!("shape.path: cannot read {}", file.display()))?;
                 let raw = if kind == "obj" {
@@ -260,6 +262,10 @@ impl Scenario {
                 .context("spin (p_phi_l_days, p_psi_l_days)")?,
             (None, None, Some(a), Some(b), None) => SpinState::from_periods_s(&body, mode()?, a, b)
                 .context("spin (p_phi_s_days, p_psi_days)")?,
+            // A resolved scenario (it has k2) records the mode of every form: that is not a conflict.
+            (None, None, None, None, _) if sp.mode.is_some() && sp.k2.is_none() => bail!(
+                "spin.mode applies to a state given by periods; omega_rad_per_day and (energy, momentum or m2e) determine the mode themselves"
+            ),
             (None, None, None, None, Some(w)) => {
                 SpinState::from_omega(&body, w).context("spin.omega_rad_per_day")?
             }
@@ -309,6 +315,15 @@ impl Scenario {
                     .context("geometry (aspect_deg, phase_deg, sun_position_angle_deg)")?
             }
             (None, None, None, None, Some(e)) => {
+                for (name, v) in [
+                    ("epoch_jd", e.epoch_jd),
+                    ("m_lambda_deg", e.m_lambda_deg),
+                    ("m_beta_deg", e.m_beta_deg),
+                ] {
+                    if !v.is_finite() {
+                        bail!("geometry.ephemeris.{name} must be finite, got {v}");
+                    }
+                }
                 let read = |p: &PathBuf, name: &str| -> Result<PositionTable> {
                     let file = base_dir.join(p);
                     let text = std::fs::read_to_string(&file).with_context(|| {
@@ -332,6 +347,11 @@ impl Scenario {
                  sun_position_angle_deg), or an [geometry.ephemeris] table"
             ),
         };
+        if let Some(e) = &mut self.geometry.ephemeris {
+            for p in [&mut e.body, &mut e.observer, &mut e.sun] {
+                *p = absolute(&base_dir.join(&*p));
+            }
+        }
         if let Geometry::Fixed { observer, sun } = &geometry {
             if self.geometry.aspect_deg.is_some() {
                 self.geometry.sun_position_angle_deg =
@@ -402,11 +422,14 @@ impl Scenario {
         }
 
         // --- times ---
+        const MAX_TIMES: usize = 50_000_000;
         let t = &self.times;
         let times_days = match (&t.file, t.start_days, t.end_days, t.step_minutes) {
             (Some(rel), None, None, None) => {
                 let file = base_dir.join(rel);
-                read_times(&file, t.column.as_deref())?
+                let times = read_times(&file, t.column.as_deref())?;
+                self.times.file = Some(absolute(&file));
+                times
             }
             (None, start, end, step) => {
                 let start = start.context("times.start_days is required (or times.file)")?;
@@ -421,13 +444,19 @@ impl Scenario {
                 if end < start {
                     bail!("times.end_days ({end}) is before times.start_days ({start})");
                 }
+                let n = tumble::rendering::even_times_count(start, end, step / 1440.0)
+                    .unwrap_or(usize::MAX);
+                if n > MAX_TIMES {
+                    bail!(
+                        "times: {n} samples is more than {MAX_TIMES}; use a larger times.step_minutes"
+                    );
+                }
                 tumble::rendering::even_times(start, end, step / 1440.0)
             }
             _ => bail!(
                 "times: give start_days, end_days and step_minutes, or a file of times, not both"
             ),
         };
-        const MAX_TIMES: usize = 50_000_000;
         if times_days.len() > MAX_TIMES {
             bail!(
                 "times: {} samples is more than {MAX_TIMES}; use a larger times.step_minutes",
@@ -461,6 +490,12 @@ impl Scenario {
     pub fn to_toml(&self) -> Result<String> {
         toml::to_string_pretty(self).context("serialising the resolved scenario")
     }
+}
+
+/// An absolute form of a path (for the resolved scenario, which is written into another folder).
+fn absolute(p: &Path) -> PathBuf {
+    std::fs::canonicalize(p)
+        .unwrap_or_else(|_| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf()))
 }
 
 /// Times (days) from a CSV file with a header; errors name the file and line.

@@ -164,6 +164,18 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
     if !(args.fmax_cpd.is_finite() && args.fmax_cpd > 0.0) {
         bail!("--fmax-cpd must be positive, got {}", args.fmax_cpd);
     }
+    if !(args.oversampling.is_finite() && args.oversampling > 0.0) {
+        bail!(
+            "--oversampling must be a positive number, got {}",
+            args.oversampling
+        );
+    }
+    if !(args.fmin_cpd.is_finite() && args.fmin_cpd < args.fmax_cpd) {
+        bail!(
+            "--fmin-cpd must be finite and below --fmax-cpd, got {}",
+            args.fmin_cpd
+        );
+    }
     ensure_dir(&args.out)?;
     let span = series.span_days();
     let resolution = 1.0 / span;

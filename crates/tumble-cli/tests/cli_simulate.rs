@@ -133,7 +133,21 @@ step_minutes = 10.0
         resolved.contains("principal_moments_km2") && resolved.contains("w = 0.037"),
         "{resolved}"
     );
-    // The resolved scenario (angle form, shape file) renders the same lightcurve again.
+    // The resolved scenario (angle form, shape file) renders the same lightcurve again, read from
+    // the output folder where it was written (its shape path is absolute).
+    let o2 = Command::cargo_bin("tumble")
+        .unwrap()
+        .arg("simulate")
+        .arg(dir.path().join("h.toml.out/scenario.resolved.toml"))
+        .arg("--out")
+        .arg(dir.path().join("h2.toml.out"))
+        .output()
+        .unwrap();
+    assert!(
+        o2.status.success(),
+        "{}",
+        String::from_utf8_lossy(&o2.stderr)
+    );
     let out2 = simulate(dir.path(), "h2.toml", &resolved);
     assert!(
         out2.status.success(),
@@ -220,7 +234,20 @@ fn arbitrary_times_from_a_file() {
 #[test]
 fn scenario_errors_name_the_key() {
     let dir = tempfile::tempdir().unwrap();
-    let cases: [(&str, &str, &[&str]); 7] = [
+    let cases: [(&str, &str, &[&str]); 9] = [
+        (
+            "tiny step",
+            &ISSUE_SCENARIO.replace("step_minutes = 5.0", "step_minutes = 1e-12"),
+            &["times:", "samples is more than"],
+        ),
+        (
+            "mode with omega",
+            &ISSUE_SCENARIO.replace(
+                "p_phi_l_days = 0.171\np_psi_l_days = 0.493",
+                "omega_rad_per_day = [30.0, 1.0, 2.0]",
+            ),
+            &["spin.mode applies"],
+        ),
         (
             "unknown key",
             &ISSUE_SCENARIO.replace("law = \"lambert\"", "law = \"lambert\"\ncolour = \"red\""),

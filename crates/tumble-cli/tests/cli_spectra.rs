@@ -261,3 +261,80 @@ fn observe_bad_options() {
             .arg(&w),
     );
 }
+
+/// Regressions from review: quoted fields with commas, a UTF-8 BOM, a noiseless observe output read
+/// back, absurd grid sizes refused without aborting.
+#[test]
+fn odd_but_valid_inputs_and_absurd_grids() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("q.csv");
+    let mut text = String::from("\u{feff}\"time_days\",\"mag\",\"note\"\n");
+    for k in 0..200 {
+        let t = k as f64 * 0.01;
+        text.push_str(&format!(
+            "{t},{},\"a, b\"\n",
+            (std::f64::consts::TAU * 3.0 * t).sin()
+        ));
+    }
+    fs::write(&f, text).unwrap();
+    let out = dir.path().join("o");
+    run_ok(
+        tumble()
+            .arg("spectrum")
+            .arg(&f)
+            .args(["--method", "dirty", "--out"])
+            .arg(&out),
+    );
+    // A noiseless observing run of a series without errors writes no error column, and reads back.
+    let obs = dir.path().join("obs.csv");
+    run_ok(
+        tumble()
+            .arg("observe")
+            .arg(&f)
+            .arg("--out")
+            .arg(&obs)
+            .args(["--seed", "3", "--noise-mag", "0", "--hours-per-night", "24"]),
+    );
+    assert!(
+        fs::read_to_string(&obs)
+            .unwrap()
+            .starts_with("time_days,mag\n")
+    );
+    run_ok(
+        tumble()
+            .arg("spectrum")
+            .arg(&obs)
+            .args(["--method", "lomb-scargle", "--out"])
+            .arg(dir.path().join("o2")),
+    );
+    // Absurd grids are refused with a message (no allocation abort).
+    let err = run_err(
+        tumble()
+            .arg("spectrum")
+            .arg(&f)
+            .args(["--oversampling", "1e9", "--out"])
+            .arg(dir.path().join("o3")),
+    );
+    assert!(err.contains("frequencies, more than"), "{err}");
+    let err = run_err(
+        tumble()
+            .arg("spectrum")
+            .arg(&f)
+            .args(["--oversampling", "0", "--out"])
+            .arg(dir.path().join("o4")),
+    );
+    assert!(err.contains("--oversampling"), "{err}");
+    // A reversed window names the log file and line.
+    let w = dir.path().join("w.csv");
+    fs::write(&w, "start_days,end_days\n0.0,0.5\n1.0,0.5\n").unwrap();
+    let err = run_err(
+        tumble()
+            .arg("observe")
+            .arg(&f)
+            .arg("--out")
+            .arg(dir.path().join("x.csv"))
+            .args(["--seed", "1", "--windows"])
+            .arg(&w),
+    );
+    assert!(err.contains("w.csv:3"), "{err}");
+}

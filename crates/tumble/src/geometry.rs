@@ -501,6 +501,20 @@ mod tests {
     }
 
     #[test]
+    fn horizons_layouts_agree() {
+        let text = "Output units    : AU-D\n$$SOE\n2458051.500000000 = A.D. 2017-Oct-25 00:00:00.0000 TDB \n   1.2E+00  5.6E-01  1.9E-02\n VX= 1 VY= 2 VZ= 3\n LT= 0.1 RG= 1 RR= 2\n2458054.166666667 = A.D. 2017-Oct-27 16:00:00.0000 TDB \n   1.3E+00  5.7E-01  4.2E-02\n$$EOE\n";
+        let a = PositionTable::from_horizons("text", text).unwrap();
+        let csv = "$$SOE\n2458051.500000000, A.D. 2017-Oct-25 00:00:00.0000,  1.2E+00,  5.6E-01,  1.9E-02,\n2458054.166666667, A.D. 2017-Oct-27 16:00:00.0000,  1.3E+00,  5.7E-01,  4.2E-02,\n$$EOE\n";
+        let b = PositionTable::from_horizons("csv", csv).unwrap();
+        assert_eq!(a.jd, b.jd);
+        assert_eq!(a.position_au, b.position_au);
+        let km = csv.replace("1.2E+00", "1.795174448E+08");
+        let c =
+            PositionTable::from_horizons("km", &format!("Output units    : KM-S\n{km}")).unwrap();
+        assert!((c.position_au[0][0] - 1.2).abs() < 1e-9);
+    }
+
+    #[test]
     fn lagrange_reproduces_polynomials() {
         let jd: Vec<f64> = (0..6).map(|k| 2458000.0 + 2.0 * k as f64).collect();
         let f = |t: f64| {
@@ -521,5 +535,8 @@ mod tests {
             }
         }
         assert!(tab.position_at(2458100.0).is_err());
+        // Emission times may precede the table by the light-time margin, never follow it.
+        assert!(tab.position_at(2458000.0 - 0.5).is_ok());
+        assert!(tab.position_at(2458010.0 + 1e-6).is_err());
     }
 }

@@ -52,11 +52,17 @@ pub enum RenderError {
     /// No time given.
     #[error("no times to render")]
     NoTimes,
-    /// The body is dark at every time (Sun and observer on opposite sides of every facet).
+    /// The body is dark at every time (a zero albedo, or no facet both lit and visible).
     #[error(
-        "the body reflects no light towards the observer at any time (phase angle near 180 deg?)"
+        "the body reflects no light towards the observer at any time (zero albedo, or no facet both lit and visible)"
     )]
     NoFlux,
+    /// Some times have zero flux, where the magnitude is undefined.
+    #[error(
+        "{count} of the times have zero flux (no facet both lit and visible, e.g. at a phase angle near \
+         180 deg or with a coarse tessellation), first at t = {first_time_days} d: the magnitude is undefined there"
+    )]
+    DarkTimes { count: usize, first_time_days: f64 },
 }
 
 /// Which evaluation path to use.
@@ -477,6 +483,13 @@ pub fn render(
     if mean.is_nan() || mean <= 0.0 {
         return Err(RenderError::NoFlux);
     }
+    let dark: Vec<usize> = (0..flux.len()).filter(|&k| flux[k] <= 0.0).collect();
+    if let Some(&first) = dark.first() {
+        return Err(RenderError::DarkTimes {
+            count: dark.len(),
+            first_time_days: times_days[first],
+        });
+    }
     let mag = flux.iter().map(|f| -2.5 * (f / mean).log10()).collect();
     Ok(Lightcurve {
         time_days: times_days.to_vec(),
@@ -486,11 +499,32 @@ pub fn render(
     })
 }
 
+/// Most times [`even_times`] will produce (8 GB of f64).
+pub const MAX_EVEN_TIMES: usize = 1_000_000_000;
+
 /// Evenly spaced times from `start_days` to `end_days` inclusive (up to rounding) with `step_days`.
+/// Empty when the range or step is invalid or would give more than [`MAX_EVEN_TIMES`] times
+/// ([`even_times_count`] tells the count without allocating).
 pub fn even_times(start_days: f64, end_days: f64, step_days: f64) -> Vec<f64> {
-    if !(step_days > 0.0 && end_days >= start_days) {
-        return Vec::new();
+    match even_times_count(start_days, end_days, step_days) {
+        Some(n) if n <= MAX_EVEN_TIMES => {
+            (0..n).map(|k| start_days + k as f64 * step_days).collect()
+        }
+        _ => Vec::new(),
     }
-    let n = ((end_days - start_days) / step_days * (1.0 + 4.0 * f64::EPSILON)).floor() as usize + 1;
-    (0..n).map(|k| start_days + k as f64 * step_days).collect()
+}
+
+/// How many times [`even_times`] gives for this range, or `None` for an invalid range or step or a
+/// count beyond `usize`.
+pub fn even_times_count(start_days: f64, end_days: f64, step_days: f64) -> Option<usize> {
+    if !(start_days.is_finite()
+        && end_days.is_finite()
+        && step_days.is_finite()
+        && step_days > 0.0
+        && end_days >= start_days)
+    {
+        return None;
+    }
+    let n = ((end_days - start_days) / step_days * (1.0 + 4.0 * f64::EPSILON)).floor() + 1.0;
+    (n < usize::MAX as f64).then_some(n as usize)
 }

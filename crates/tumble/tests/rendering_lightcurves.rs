@@ -287,5 +287,23 @@ fn bad_times_are_errors() {
         law: &law,
     };
     assert!(render(&scene, &[], RenderPath::Fast, &NoProgress).is_err());
+    // Near 180 deg phase a coarse body is dark at some or all times: an error, never inf magnitudes.
+    let back = Geometry::from_angles(1.0, 179.5f64.to_radians(), 0.0).unwrap();
+    let coarse = Mesh::ellipsoid([2.0, 1.5, 1.0], 1).unwrap();
+    let dark = Scene {
+        mesh: &coarse,
+        state: &state,
+        geometry: &back,
+        law: &law,
+    };
+    let times = even_times(0.0, 1.0, 0.01);
+    match render(&dark, &times, RenderPath::Exact, &NoProgress) {
+        Err(
+            tumble::rendering::RenderError::DarkTimes { .. }
+            | tumble::rendering::RenderError::NoFlux,
+        ) => {}
+        Ok(lc) => assert!(lc.mag.iter().all(|m| m.is_finite())),
+        Err(e) => panic!("unexpected {e}"),
+    }
     assert!(render(&scene, &[0.0, f64::NAN], RenderPath::Fast, &NoProgress).is_err());
 }

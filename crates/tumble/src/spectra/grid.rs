@@ -32,6 +32,9 @@ pub enum SpectraError {
     },
 }
 
+/// Most frequencies a grid built by [`FreqGrid::from_range`] may have (0.8 GB per f64 column).
+pub const MAX_FREQUENCIES: usize = 100_000_000;
+
 /// A uniform frequency grid `f_k = f0 + k df`, `k = 0..n`, in cycles/day.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FreqGrid {
@@ -70,8 +73,15 @@ impl FreqGrid {
         }
         let _ = FreqGrid::new(fmin_cpd, df_cpd, 1)?;
         // A relative slack so that a range that is a whole number of steps keeps its end point.
-        let n = ((fmax_cpd - fmin_cpd) / df_cpd * (1.0 + 4.0 * f64::EPSILON)).floor() as usize + 1;
-        FreqGrid::new(fmin_cpd, df_cpd, n)
+        let n = ((fmax_cpd - fmin_cpd) / df_cpd * (1.0 + 4.0 * f64::EPSILON)).floor() + 1.0;
+        if n.is_nan() || n > MAX_FREQUENCIES as f64 {
+            return Err(SpectraError::InvalidGrid {
+                reason: format!(
+                    "[{fmin_cpd}, {fmax_cpd}] c/d in steps of {df_cpd} c/d would be {n:.3e} frequencies, more than {MAX_FREQUENCIES}"
+                ),
+            });
+        }
+        FreqGrid::new(fmin_cpd, df_cpd, n as usize)
     }
 
     /// The grid `fmin..=fmax` with step `1/(oversampling T)` for a series of span T.

@@ -5,7 +5,7 @@
 //! Frequencies are in cycles/day (`freq_cpd`), times in days.
 
 mod grid;
-pub use grid::{FreqGrid, SpectraError};
+pub use grid::{FreqGrid, MAX_FREQUENCIES, SpectraError};
 
 // --- direct sums, window, CLEAN, FFT, fast path (one engineer) ---
 mod clean;
