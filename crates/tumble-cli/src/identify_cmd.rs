@@ -96,19 +96,23 @@ pub fn run_identify(args: &IdentifyArgs) -> Result<()> {
                 json!({"freq_cpd": p.freq_cpd, "power": p.power, "relative_power": p.relative_power, "misfit_cpd": p.misfit_cpd, "identification": ident})
             })
             .collect();
-        println!("{}", serde_json::to_string_pretty(&out)?);
+        outln!("{}", serde_json::to_string_pretty(&out)?);
         return Ok(());
     }
-    println!(
+    outln!(
         "base: 1/P_phi_L = {:.6} c/d, 1/P_psi = {:.6} c/d, 1/P_phi_S = {:.6} c/d; tolerance from resolution {:.5} c/d",
         base.f_phi_l_cpd,
         base.f_psi_cpd,
         base.f_phi_s_cpd(),
         resolution
     );
-    println!(
+    outln!(
         "{:>11} {:>9}  {:<5} {:<28} {:<28}",
-        "freq [c/d]", "rel.power", "label", "L-convention", "S-convention"
+        "freq [c/d]",
+        "rel.power",
+        "label",
+        "L-convention",
+        "S-convention"
     );
     for p in &ids {
         let (label, l, s) = match &p.identification {
@@ -130,9 +134,13 @@ pub fn run_identify(args: &IdentifyArgs) -> Result<()> {
             ),
             Identification::Unexplained => (String::new(), "unexplained".into(), String::new()),
         };
-        println!(
+        outln!(
             "{:>11.5} {:>9.4}  {:<5} {:<28} {:<28}",
-            p.freq_cpd, p.relative_power, label, l, s
+            p.freq_cpd,
+            p.relative_power,
+            label,
+            l,
+            s
         );
     }
     Ok(())

@@ -203,22 +203,22 @@ pub fn run_spin(args: &SpinArgs) -> Result<()> {
                 };
             }
         }
-        println!("{}", serde_json::to_string_pretty(&v)?);
+        outln!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(());
     }
     print_state(&state);
     if let Some(other) = other {
         match (other, args.both) {
             (Ok(o), true) => {
-                println!();
-                println!("The same periods are also met in {}:", o.mode());
+                outln!();
+                outln!("The same periods are also met in {}:", o.mode());
                 print_state(o);
             }
-            (Ok(o), false) => println!(
+            (Ok(o), false) => outln!(
                 "\nnote: the same periods are also met in {} (show it with --both)",
                 o.mode()
             ),
-            (Err(e), _) => println!("\nnote: not admissible in {}: {e}", state.mode().other()),
+            (Err(e), _) => outln!("\nnote: not admissible in {}: {e}", state.mode().other()),
         }
     }
     Ok(())
@@ -227,39 +227,47 @@ pub fn run_spin(args: &SpinArgs) -> Result<()> {
 fn print_state(state: &SpinState) {
     let [l, i, s] = state.body().moments_km2();
     let p = state.periods();
-    println!("mode                {}", state.mode());
-    println!("I_l, I_i, I_s       {l:.9}, {i:.9}, {s:.9} km^2 (per unit mass)");
-    println!("M^2/2E              {:.12} km^2", state.m2e_km2());
-    println!(
+    outln!("mode                {}", state.mode());
+    outln!("I_l, I_i, I_s       {l:.9}, {i:.9}, {s:.9} km^2 (per unit mass)");
+    outln!("M^2/2E              {:.12} km^2", state.m2e_km2());
+    outln!(
         "k^2                 {:.15}  (1 - k^2 = {:.6e})",
         state.k2(),
         state.k2_complement()
     );
-    println!("x                   {:.12}", state.x());
-    println!(
+    outln!("x                   {:.12}", state.x());
+    outln!(
         "E/mu                {:.12} km^2/day^2",
         state.energy_km2_per_day2()
     );
-    println!(
+    outln!(
         "M/mu                {:.12} km^2/day",
         state.momentum_km2_per_day()
     );
-    println!();
-    println!(
+    outln!();
+    outln!(
         "{:<10} {:>20} {:>20}",
-        "period", "L-convention [d]", "S-convention [d]"
+        "period",
+        "L-convention [d]",
+        "S-convention [d]"
     );
-    println!(
+    outln!(
         "{:<10} {:>20.12} {:>20.12}",
-        "P_psi", p.psi_days, p.psi_days
+        "P_psi",
+        p.psi_days,
+        p.psi_days
     );
-    println!(
+    outln!(
         "{:<10} {:>20.12} {:>20.12}",
-        "P_theta", p.theta_l_days, p.theta_s_days
+        "P_theta",
+        p.theta_l_days,
+        p.theta_s_days
     );
-    println!(
+    outln!(
         "{:<10} {:>20.12} {:>20.12}",
-        "P_phi", p.phi_l_days, p.phi_s_days
+        "P_phi",
+        p.phi_l_days,
+        p.phi_s_days
     );
 }
 
@@ -289,19 +297,26 @@ pub fn run_table1(json_out: bool) -> Result<()> {
                 v
             })
             .collect();
-        println!("{}", serde_json::to_string_pretty(&list)?);
+        outln!("{}", serde_json::to_string_pretty(&list)?);
         return Ok(());
     }
-    println!(
+    outln!(
         "Table 1 of Samarasinha & Mueller: rotation states solved from the L-convention periods"
     );
-    println!(
+    outln!(
         "{:<16} {:<12} {:>10} {:>10} {:>10} {:>10} {:>10} {:>14}",
-        "cases", "semi-axes", "P_phi_L", "P_psi", "P_phi_S", "P_th_L", "P_th_S", "k^2"
+        "cases",
+        "semi-axes",
+        "P_phi_L",
+        "P_psi",
+        "P_phi_S",
+        "P_th_L",
+        "P_th_S",
+        "k^2"
     );
     for (cases, axes, st) in &rows {
         let p = st.periods();
-        println!(
+        outln!(
             "{:<16} {:<12} {:>10.6} {:>10.6} {:>10.6} {:>10.6} {:>10.6} {:>14.10}",
             cases,
             format!("{}x{}x{}", axes[0], axes[1], axes[2]),
@@ -313,6 +328,6 @@ pub fn run_table1(json_out: bool) -> Result<()> {
             st.k2()
         );
     }
-    println!("(periods in days; P_psi is the same in both conventions, eq 9)");
+    outln!("(periods in days; P_psi is the same in both conventions, eq 9)");
     Ok(())
 }

@@ -201,3 +201,76 @@ fn bad_input_is_reported() {
     let err = spin_fails(&["--moments-km2", "1,1,3", "--omega-rad-per-day", "1,2,3"]);
     assert!(err.contains("triangle inequality"), "{err}");
 }
+
+#[test]
+fn identify_names_table2_signatures() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("peaks.json");
+    // LAM case 1: 1/P_phi_L = 5.848, 1/P_psi = 2.028 c/d; E = 2/P_phi_S, A, and an unexplained line.
+    let (fl, fp) = (1.0 / 0.171, 1.0 / 0.493);
+    let peaks = format!(
+        r#"[{{"freq_cpd": {}, "power": 1.0}}, {{"freq_cpd": {}, "power": 0.5}}, {{"freq_cpd": 13.0, "power": 0.1}}]"#,
+        2.0 * (fl + fp),
+        fl + 0.003
+    );
+    std::fs::write(&f, peaks).unwrap();
+    let out = tumble()
+        .arg("identify")
+        .arg(&f)
+        .args([
+            "--p-phi-l-days",
+            "0.171",
+            "--p-psi-days",
+            "0.493",
+            "--resolution-cpd",
+            "0.0333",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v[0]["identification"]["label"], "E");
+    assert_eq!(v[0]["identification"]["signature_s"], "2/P_phi_S");
+    assert_eq!(v[1]["identification"]["label"], "A");
+    assert_eq!(v[2]["identification"]["kind"], "unexplained");
+    // S-convention input gives the same answer (eq 10).
+    let p_phi_s = 1.0 / (fl + fp);
+    let out2 = tumble()
+        .arg("identify")
+        .arg(&f)
+        .args([
+            "--p-phi-s-days",
+            &p_phi_s.to_string(),
+            "--p-psi-days",
+            "0.493",
+            "--resolution-cpd",
+            "0.0333",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    let v2: Value = serde_json::from_slice(&out2.stdout).unwrap();
+    assert_eq!(v2[0]["identification"]["label"], "E");
+    // Bad input names what is wrong.
+    std::fs::write(&f, r#"[{"freq": 1.0, "power": 1.0}]"#).unwrap();
+    let out = tumble()
+        .arg("identify")
+        .arg(&f)
+        .args([
+            "--p-phi-l-days",
+            "0.171",
+            "--p-psi-days",
+            "0.493",
+            "--resolution-cpd",
+            "0.03",
+        ])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("peak 0 has no number \"freq_cpd\""));
+}
