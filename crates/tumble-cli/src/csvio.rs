@@ -311,6 +311,13 @@ pub fn csv_text(header: &[&str], rows: impl Iterator<Item = Vec<f64>>) -> String
     out
 }
 
+/// Write equal-length columns as a CSV file (whole or not at all).
+pub fn write_columns(path: &Path, header: &[&str], columns: &[&[f64]]) -> Result<()> {
+    let n = columns.first().map_or(0, |c| c.len());
+    let rows = (0..n).map(|i| columns.iter().map(|c| c[i]).collect());
+    write_atomic(path, csv_text(header, rows).as_bytes())
+}
+
 /// Create the output folder (and parents).
 pub fn ensure_dir(dir: &Path) -> Result<()> {
     fs::create_dir_all(dir)

@@ -28,7 +28,7 @@ use tumble::spectra::{
 };
 use tumble::timeseries::TimeSeries;
 
-use crate::csvio::{csv_text, ensure_dir, write_atomic};
+use crate::csvio::{csv_text, ensure_dir, write_atomic, write_columns};
 use crate::plot::{self, Panel, Series};
 use crate::progress_bar::Bar;
 
@@ -370,32 +370,20 @@ fn write_outputs(out: &Path, results: &[CaseResult], args: &ReproduceArgs) -> Re
     for r in results {
         let dir = out.join("cases").join(r.id);
         ensure_dir(&dir)?;
-        let rows = r
-            .ideal_t
-            .iter()
-            .zip(&r.ideal_mag)
-            .map(|(t, m)| vec![*t, *m]);
-        write_atomic(
+        write_columns(
             &dir.join("ideal_lightcurve.csv"),
-            csv_text(&["time_days", "mag"], rows).as_bytes(),
+            &["time_days", "mag"],
+            &[&r.ideal_t, &r.ideal_mag],
         )?;
-        let rows = r
-            .ideal_freq
-            .iter()
-            .zip(&r.ideal_power)
-            .map(|(f, p)| vec![*f, *p]);
-        write_atomic(
+        write_columns(
             &dir.join("ideal_spectrum.csv"),
-            csv_text(&["freq_cpd", "power"], rows).as_bytes(),
+            &["freq_cpd", "power"],
+            &[&r.ideal_freq, &r.ideal_power],
         )?;
-        let rows = r
-            .ideal_freq
-            .iter()
-            .zip(&r.lambert_power)
-            .map(|(f, p)| vec![*f, *p]);
-        write_atomic(
+        write_columns(
             &dir.join("ideal_spectrum_lambert.csv"),
-            csv_text(&["freq_cpd", "power"], rows).as_bytes(),
+            &["freq_cpd", "power"],
+            &[&r.ideal_freq, &r.lambert_power],
         )?;
         let o = &r.observed;
         let rows = (0..o.len()).map(|i| {
@@ -409,11 +397,10 @@ fn write_outputs(out: &Path, results: &[CaseResult], args: &ReproduceArgs) -> Re
             &dir.join("observed.csv"),
             csv_text(&["time_days", "mag", "mag_err"], rows).as_bytes(),
         )?;
-        let rows = (0..r.clean_freq.len())
-            .map(|i| vec![r.clean_freq[i], r.dirty_power[i], r.clean_power[i]]);
-        write_atomic(
+        write_columns(
             &dir.join("dirty_clean_spectrum.csv"),
-            csv_text(&["freq_cpd", "dirty_power", "clean_power"], rows).as_bytes(),
+            &["freq_cpd", "dirty_power", "clean_power"],
+            &[&r.clean_freq, &r.dirty_power, &r.clean_power],
         )?;
     }
 
