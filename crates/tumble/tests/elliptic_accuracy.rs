@@ -346,9 +346,6 @@ fn assert_max(rep: &Report, func: &str, regions: &[&str], limit: f64) {
 
 /// sn, cn, am, E(am u), everywhere; the complete K, E, Pi and incomplete F, E are far inside it.
 const JACOBI_MAX_EPS: f64 = 10.0;
-/// dn as m -> 1: measured max 10.6 eps (mc = 1.9e-11, u = 4.36 K), p99 7.7. This one region
-/// misses the 10-eps target by 6 %; the excess is the sech-like conditioning described above.
-const DN_NEAR1_MAX_EPS: f64 = 11.0;
 /// Complete integrals: correctly rounded K from the double-double AGM, Carlson forms for E, Pi.
 const COMPLETE_MAX_EPS: f64 = 4.0;
 /// Incomplete F and E (all-positive Carlson forms with mc carried).
@@ -362,11 +359,11 @@ const REGIONS: &[&str] = &["uniform", "near1", "zero"];
 #[test]
 fn jacobi_functions_match_table() {
     let rep = jacobi_report();
-    for f in ["sn", "cn", "am", "e_am"] {
+    // dn near m = 1 is taken from dn^2 = mc + m cn^2 where cn^2 dominates (it then carries cn's
+    // error, not the ladder's; measured max 8.5 eps, before this 10.6).
+    for f in ["sn", "cn", "dn", "am", "e_am"] {
         assert_max(&rep, f, REGIONS, JACOBI_MAX_EPS);
     }
-    assert_max(&rep, "dn", &["uniform", "zero"], JACOBI_MAX_EPS);
-    assert_max(&rep, "dn", &["near1"], DN_NEAR1_MAX_EPS);
     assert_max(&rep, "pi_am n>=0", REGIONS, PI_MAX_EPS);
     assert_max(&rep, "pi_am n<0", REGIONS, PI_MAX_EPS);
 }

@@ -264,6 +264,10 @@ impl Jacobi {
             // then lose only sn^2/(1 - sn^2) times the error of sn, under 1/3 of it here.
             c = ((1.0 - s) * (1.0 + s)).sqrt();
             d = (1.0 - self.m * s * s).sqrt();
+        } else if self.mc < 0.5 && c * c > self.mc {
+            // Near m = 1 and where cn^2 dominates mc, dn^2 = mc + m cn^2 (two positive terms)
+            // carries cn's error alone, which is smaller than the ladder's accumulated error in dn.
+            d = (self.mc + self.m * c * c).sqrt();
         }
         Reduced {
             j,
