@@ -47,7 +47,9 @@ fn mode() -> impl Strategy<Value = Mode> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+    // A fixed seed: every run (and CI) draws the same cases; failures found are kept in the
+    // .proptest-regressions file beside this one.
+    #![proptest_config(ProptestConfig { cases: 96, rng_seed: proptest::test_runner::RngSeed::Fixed(20261212), ..ProptestConfig::default() })]
 
     /// Eq (10) 1/P_phi_S = 1/P_phi_L + 1/P_psi with all periods positive, and eq (12). The two
     /// phi periods come from different Pi(n|m) (different characteristics), so this is a real check.
