@@ -9,27 +9,13 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use tumble::spectra::{FreqGrid, LombScargleOptions, LsMethod, lomb_scargle};
-use tumble::timeseries::TimeSeries;
 
-fn load(name: &str) -> Option<TimeSeries> {
-    let path = format!(
-        "{}/../../../shared/bench-data/{name}.csv",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let text = std::fs::read_to_string(&path).ok()?;
-    let (mut t, mut m, mut e) = (Vec::new(), Vec::new(), Vec::new());
-    for line in text.lines().skip(1) {
-        let mut f = line.split(',').map(|x| x.trim().parse::<f64>().ok());
-        t.push(f.next()??);
-        m.push(f.next()??);
-        e.push(f.next()??);
-    }
-    TimeSeries::new(t, m, Some(e)).ok()
-}
+#[path = "support/bench_data.rs"]
+mod bench_data;
 
 fn bench(c: &mut Criterion) {
     for name in ["small", "large"] {
-        let Some(s) = load(name) else {
+        let Some(s) = bench_data::load(name, true) else {
             eprintln!("SKIP: bench-data/{name}.csv not found");
             continue;
         };

@@ -9,28 +9,13 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use tumble::progress::NoProgress;
 use tumble::spectra::{CleanOptions, FreqGrid, SumMethod, clean, dirty_spectrum, spectral_window};
-use tumble::timeseries::TimeSeries;
 
-fn load(name: &str) -> Option<TimeSeries> {
-    let path = format!(
-        "{}/../../../shared/bench-data/{name}.csv",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let text = std::fs::read_to_string(&path).ok()?;
-    let (mut t, mut m) = (Vec::new(), Vec::new());
-    for line in text.lines().skip(1) {
-        let mut f = line
-            .split(',')
-            .map(|x| x.trim().parse::<f64>().expect("numeric CSV"));
-        t.push(f.next()?);
-        m.push(f.next()?);
-    }
-    TimeSeries::new(t, m, None).ok()
-}
+#[path = "support/bench_data.rs"]
+mod bench_data;
 
 fn bench(c: &mut Criterion) {
     for name in ["small", "large"] {
-        let Some(s) = load(name) else {
+        let Some(s) = bench_data::load(name, false) else {
             eprintln!("SKIP: bench-data/{name}.csv not found");
             continue;
         };

@@ -411,7 +411,9 @@ struct Phasors {
 
 type Kernel = fn(&Phasors, &Phasors, &mut [[f64; LANES]], &mut [[f64; LANES]]);
 
-/// The widest kernel this CPU runs. FMA changes the last bits of the result (not its accuracy).
+/// The widest kernel this CPU runs. Every variant uses fused multiply-adds (the fallback through
+/// the correctly rounded software `mul_add`, slow but only on CPUs without FMA), so the sums have
+/// the same bits on every machine.
 fn select_kernel() -> Kernel {
     #[cfg(target_arch = "x86_64")]
     {
@@ -425,7 +427,7 @@ fn select_kernel() -> Kernel {
             return kernel_avx2;
         }
     }
-    kernel_generic::<false>
+    kernel_generic::<true>
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -473,7 +475,7 @@ fn select_pair_kernel() -> PairKernel {
             return pair_avx2;
         }
     }
-    pair_generic::<false>
+    pair_generic::<true>
 }
 
 #[cfg(target_arch = "x86_64")]
