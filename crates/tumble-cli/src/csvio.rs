@@ -116,8 +116,25 @@ pub fn read_series(path: &Path, cols: &CsvColumns) -> Result<ReadSeries> {
     };
     let split = split_csv_line;
     let headers = split(header);
-    let t_col =
-        find_col(&headers, &cols.time_col, &TIME_NAMES, "time", path)?.ok_or_else(|| {
+    let norm = |s: &str| s.trim().to_ascii_lowercase();
+    // Beyond the usual names, a header such as `mjd_utc` or `bjd_tdb` names its scale.
+    let by_prefix = || {
+        headers.iter().position(|h| {
+            let h = norm(h);
+            ["jd_", "mjd_", "bjd_", "hjd_", "time_"]
+                .iter()
+                .any(|p| h.starts_with(p))
+        })
+    };
+    let t_col = find_col(&headers, &cols.time_col, &TIME_NAMES, "time", path)?
+        .or_else(|| {
+            if cols.time_col.is_none() {
+                by_prefix()
+            } else {
+                None
+            }
+        })
+        .ok_or_else(|| {
             anyhow!(
                 "{}:{}: no time column among {:?} (name it with --time-col)",
                 path.display(),
@@ -134,19 +151,38 @@ pub fn read_series(path: &Path, cols: &CsvColumns) -> Result<ReadSeries> {
                 headers
             )
         })?;
-    let e_col = if cols.ignore_errors {
-        None
-    } else {
-        find_col(&headers, &cols.err_col, &ERR_NAMES, "magnitude error", path)?
-    };
+    let e_col =
+        if cols.ignore_errors {
+            None
+        } else {
+            // The error of the chosen magnitude column first (`H_r` -> `H_r_err`, `H_r_err_plus`).
+            let m = norm(&headers[m_col]);
+            let own: Vec<String> = ["_err", "_err_plus", "err", "_sigma", "_error"]
+                .iter()
+                .map(|suffix| format!("{m}{suffix}"))
+                .collect();
+            let own_refs: Vec<&str> = own.iter().map(String::as_str).collect();
+            match &cols.err_col {
+                Some(_) => find_col(&headers, &cols.err_col, &ERR_NAMES, "magnitude error", path)?,
+                None => find_col(&headers, &None, &own_refs, "magnitude error", path)?.or(
+                    find_col(&headers, &None, &ERR_NAMES, "magnitude error", path)?,
+                ),
+            }
+        };
     let time_col = headers[t_col].clone();
-    let time_format =
-        cols.time_format
-            .unwrap_or_else(|| match time_col.to_ascii_lowercase().as_str() {
-                "jd" | "bjd" | "hjd" => TimeFormat::Jd,
-                "mjd" => TimeFormat::Mjd,
-                _ => TimeFormat::Days,
-            });
+    let time_format = cols.time_format.unwrap_or_else(|| {
+        let name = time_col.to_ascii_lowercase();
+        if name.starts_with("mjd") {
+            TimeFormat::Mjd
+        } else if ["jd", "bjd", "hjd"]
+            .iter()
+            .any(|p| name == *p || name.starts_with(&format!("{p}_")))
+        {
+            TimeFormat::Jd
+        } else {
+            TimeFormat::Days
+        }
+    });
     let (mut t, mut m, mut e) = (Vec::new(), Vec::new(), Vec::new());
     let mut skipped_rows = 0;
     for (idx, line) in lines {

@@ -26,6 +26,7 @@ fn print_line(args: std::fmt::Arguments<'_>) {
     }
 }
 
+mod analyze_cmd;
 mod csvio;
 mod identify_cmd;
 mod observe_cmd;
@@ -36,6 +37,7 @@ mod scenario;
 mod simulate_cmd;
 mod spectrum_cmd;
 mod spin;
+use analyze_cmd::{AnalyzeArgs, run_analyze};
 use identify_cmd::{IdentifyArgs, run_identify};
 use observe_cmd::{ObserveArgs, run_observe};
 use reproduce_cmd::{ReproduceArgs, run_reproduce};
@@ -66,6 +68,9 @@ enum Command {
     Simulate(SimulateArgs),
     /// Spectrum of a time series (fft, dirty, clean, lomb-scargle) with peaks and a plot.
     Spectrum(SpectrumArgs),
+    /// Analyze a lightcurve (ALCDEF or CSV): one- and two-period Fourier fits, spectra, and the
+    /// physical readings of the two base frequencies; report.html, plots, summary.json.
+    Analyze(AnalyzeArgs),
     /// Apply an observing run (nightly windows, random losses, Gaussian noise) to a lightcurve CSV.
     Observe(ObserveArgs),
     /// The four rotation states of the paper's Table 1, solved from their L-convention periods.
@@ -85,6 +90,7 @@ fn main() -> ExitCode {
         Command::Table1 { json } => run_table1(json),
         Command::Observe(args) => run_observe(&args),
         Command::Spectrum(args) => run_spectrum(&args),
+        Command::Analyze(args) => run_analyze(&args),
         Command::Simulate(args) => run_simulate(&args),
     };
     match result {

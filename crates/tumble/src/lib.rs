@@ -17,9 +17,12 @@
 //! [`timeseries`] (validated time series), [`spectra`] (FFT, dirty spectrum, spectral window, CLEAN,
 //! Lomb-Scargle, peaks).
 
+pub mod alcdef;
 pub mod dynamics;
 pub mod elliptic;
+pub mod fitting;
 pub mod geometry;
+pub mod interpretation;
 pub mod observing;
 pub mod progress;
 pub mod rendering;

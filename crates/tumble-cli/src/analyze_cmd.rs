@@ -1,0 +1,880 @@
+//! `tumble analyze`: a real (or simulated) lightcurve, ALCDEF or CSV, through the seed spectrum,
+//! the one- and two-period Fourier fits, the spectra (dirty and CLEAN) and the physical readings
+//! of the two base frequencies; tables, plots and `report.html`.
+
+use std::fmt::Write as _;
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use clap::{Args, ValueEnum};
+use serde_json::{Value, json};
+use tumble::alcdef::{self, CombineOptions, ZeroPoint};
+use tumble::fitting::{Analysis, Fit, FitData, SearchOptions, analyze};
+use tumble::interpretation::{AxisRatioRange, InterpretOptions, Reading, interpret};
+use tumble::spectra::{
+    CleanOptions, FreqGrid, PeakOptions, SumMethod, clean, find_peaks, spectral_window,
+};
+use tumble::timeseries::TimeSeries;
+
+use crate::csvio::{CsvColumns, csv_text, ensure_dir, read_series, write_atomic};
+use crate::plot::{self, Panel, Series};
+use crate::progress_bar::Bar;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum InputFormat {
+    /// ALCDEF if the file has a STARTMETADATA line, else CSV.
+    Auto,
+    Alcdef,
+    Csv,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ZeroPointArg {
+    /// Fixed for blocks on a standard system (DIFFERMAGS=FALSE, STANDARD=TRANSFORMED), fitted
+    /// for the others (differential, INTERNAL or NONE).
+    Auto,
+    /// Fit a zero point for every block.
+    Fit,
+    /// Take every block's magnitudes as they are.
+    Fixed,
+}
+
+#[derive(Args)]
+pub struct AnalyzeArgs {
+    /// Lightcurve: an ALCDEF file (one or more blocks) or a CSV with a header.
+    pub input: PathBuf,
+    /// Output folder.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Print the machine-readable summary (also written to OUT/summary.json) on stdout.
+    #[arg(long)]
+    pub json: bool,
+    #[arg(long, value_enum, default_value_t = InputFormat::Auto)]
+    pub format: InputFormat,
+    /// ALCDEF: per-block zero points.
+    #[arg(long, value_enum, default_value_t = ZeroPointArg::Auto)]
+    pub zero_point: ZeroPointArg,
+    /// ALCDEF: keep observer-frame times (do not add LTCDAYS to uncorrected blocks).
+    #[arg(long)]
+    pub no_light_time: bool,
+    /// Highest order of the two-period Fourier series.
+    #[arg(long, default_value_t = 4)]
+    pub order: usize,
+    /// Highest frequency of the seed periodogram and the spectra, cycles/hour.
+    #[arg(long, default_value_t = 2.0)]
+    pub fmax_per_hour: f64,
+    /// Lowest base frequency, cycles/hour (default: half a cycle over the span, or a third of a
+    /// cycle over the longest block when zero points are fitted).
+    #[arg(long)]
+    pub fmin_per_hour: Option<f64>,
+    /// Number of periodogram peaks that seed the search.
+    #[arg(long, default_value_t = 6)]
+    pub seed_peaks: usize,
+    /// Further base frequencies to try, cycles/hour (comma-separated).
+    #[arg(long, value_delimiter = ',')]
+    pub seed_per_hour: Vec<f64>,
+    /// Two-period candidates listed.
+    #[arg(long, default_value_t = 10)]
+    pub candidates: usize,
+    /// Range of the intermediate-to-long axis ratio b/a assumed for the readings: LO,HI.
+    #[arg(long, value_delimiter = ',', default_values_t = [0.1, 1.0])]
+    pub b_over_a: Vec<f64>,
+    /// Range of the short-to-long axis ratio c/a: LO,HI.
+    #[arg(long, value_delimiter = ',', default_values_t = [0.1, 1.0])]
+    pub c_over_a: Vec<f64>,
+    /// A nominal shape (semi-axes, km, any order) at which admissible readings are solved.
+    #[arg(long, value_delimiter = ',')]
+    pub semi_axes_km: Option<Vec<f64>>,
+    #[command(flatten)]
+    pub columns: CsvColumns,
+}
+
+/// The series and where it came from.
+struct Loaded {
+    t_days: Vec<f64>,
+    mag: Vec<f64>,
+    err: Option<Vec<f64>>,
+    block: Vec<usize>,
+    fit_offset: Vec<bool>,
+    time_scale: String,
+    notes: Vec<String>,
+    blocks_json: Value,
+}
+
+fn is_alcdef(path: &Path) -> Result<bool> {
+    let bytes = fs::read(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let head = String::from_utf8_lossy(&bytes[..bytes.len().min(64 * 1024)]);
+    Ok(head
+        .lines()
+        .take(200)
+        .any(|l| l.trim().eq_ignore_ascii_case("STARTMETADATA")))
+}
+
+fn load(args: &AnalyzeArgs) -> Result<Loaded> {
+    let alcdef_input = match args.format {
+        InputFormat::Alcdef => true,
+        InputFormat::Csv => false,
+        InputFormat::Auto => is_alcdef(&args.input)?,
+    };
+    if alcdef_input {
+        let bytes = fs::read(&args.input)
+            .with_context(|| format!("cannot read {}", args.input.display()))?;
+        let file = alcdef::parse_bytes(&bytes)
+            .map_err(|e| anyhow::anyhow!("{}:{}: {}", args.input.display(), e.line, e.message))?;
+        let mut notes: Vec<String> = file
+            .warnings
+            .iter()
+            .map(|w| format!("{}:{}: {}", args.input.display(), w.line, w.message))
+            .collect();
+        let opts = CombineOptions {
+            zero_point: match args.zero_point {
+                ZeroPointArg::Auto => ZeroPoint::Auto,
+                ZeroPointArg::Fit => ZeroPoint::Fit,
+                ZeroPointArg::Fixed => ZeroPoint::Fixed,
+            },
+            light_time: !args.no_light_time,
+            ..CombineOptions::default()
+        };
+        let c = alcdef::combine(&file, &opts)
+            .map_err(|e| anyhow::anyhow!("{}:{}: {}", args.input.display(), e.line, e.message))?;
+        notes.extend(c.notes.iter().cloned());
+        let fit_offset: Vec<bool> = c.blocks.iter().map(|b| b.fit_offset).collect();
+        let blocks_json = serde_json::to_value(&c.blocks)?;
+        Ok(Loaded {
+            t_days: c.t_jd.clone(),
+            mag: c.mag.clone(),
+            err: c.mag_err.clone(),
+            block: c.block.clone(),
+            fit_offset,
+            time_scale: "JD".into(),
+            notes,
+            blocks_json,
+        })
+    } else {
+        let read = read_series(&args.input, &args.columns)?;
+        let mut notes = Vec::new();
+        if read.skipped_rows > 0 {
+            notes.push(format!("skipped {} invalid rows", read.skipped_rows));
+        }
+        if read.was_unsorted {
+            notes.push("the file is not in time order; sorted".into());
+        }
+        let s = read.series;
+        Ok(Loaded {
+            t_days: s.t_days().to_vec(),
+            mag: s.mag().to_vec(),
+            err: s.mag_err().map(<[f64]>::to_vec),
+            block: vec![0; s.len()],
+            fit_offset: vec![false],
+            time_scale: read.time_format.to_string(),
+            notes,
+            blocks_json: json!([{"index": 0, "n_points": s.len(), "fit_offset": false}]),
+        })
+    }
+}
+
+fn per_hour(f_cpd: f64) -> f64 {
+    f_cpd / 24.0
+}
+
+fn fit_json(fit: &Fit, best_bic: f64) -> Value {
+    let mut v = json!({
+        "order": fit.order,
+        "bic": fit.bic,
+        "delta_bic": fit.bic - best_bic,
+        "chi2": fit.chi2,
+        "reduced_chi2": fit.reduced_chi2,
+        "rms_residual_mag": fit.rms_residual_mag,
+        "n_parameters": fit.n_parameters,
+    });
+    if fit.is_two_period() {
+        v["f1_per_hour"] = json!(per_hour(fit.freqs_cpd[0]));
+        v["f2_per_hour"] = json!(per_hour(fit.freqs_cpd[1]));
+        v["f1_sigma_per_hour"] = json!(per_hour(fit.sigma_freqs_cpd[0]));
+        v["f2_sigma_per_hour"] = json!(per_hour(fit.sigma_freqs_cpd[1]));
+        v["p1_hours"] = json!(24.0 * fit.period_days(0));
+        v["p2_hours"] = json!(24.0 * fit.period_days(1));
+    } else {
+        v["period_hours"] = json!(24.0 * fit.period_days(0));
+        v["period_sigma_hours"] =
+            json!(24.0 * fit.sigma_freqs_cpd[0] / (fit.freqs_cpd[0] * fit.freqs_cpd[0]));
+        v["f_per_hour"] = json!(per_hour(fit.freqs_cpd[0]));
+    }
+    v
+}
+
+fn terms_json(fit: &Fit) -> Value {
+    json!(
+        fit.terms
+            .iter()
+            .map(|t| json!({
+                "j": t.term.j, "k": t.term.k,
+                "freq_per_hour": per_hour(t.freq_cpd.abs()),
+                "amplitude_mag": t.amplitude_mag,
+                "sigma_amplitude_mag": t.sigma_amplitude_mag,
+                "snr": t.snr,
+                "significant": t.significant,
+            }))
+            .collect::<Vec<_>>()
+    )
+}
+
+/// A physical reading of the fitted lattice, in one of its bases.
+#[derive(serde::Serialize)]
+pub struct BasisReading {
+    /// The basis `(g1, g2)` read, in terms of the fitted `(f1, f2)`.
+    pub basis: String,
+    pub g1_per_hour: f64,
+    pub g2_per_hour: f64,
+    #[serde(flatten)]
+    pub reading: Reading,
+}
+
+/// The fit's frequencies `j f1 + k f2` are a lattice, and `(f1, f2)` is only one of its bases:
+/// `(f1, f2 - a f1)` and `(f1 - a f2, f2)` span the same frequencies, and a base of the lightcurve
+/// is often a combination such as 2/P_phi_S = 2/P_phi_L + 2/P_psi. Every small unimodular change
+/// of basis (a = 1, 2) with positive frequencies above the search's lowest is read as well, with
+/// the significant terms mapped to the new basis.
+fn readings_of_lattice(
+    two: &Fit,
+    fmin_cpd: f64,
+    axis_ratios: AxisRatioRange,
+    nominal: Option<[f64; 3]>,
+) -> Result<Vec<BasisReading>> {
+    let (f1, f2) = (two.freqs_cpd[0], two.freqs_cpd[1]);
+    let terms: Vec<(i32, i32)> = two.significant_terms().iter().map(|t| (t.j, t.k)).collect();
+    // (label, g1, g2, map of (j, k) to the new basis)
+    type Map = fn(i32, i32, i32) -> (i32, i32);
+    let mut bases: Vec<(String, f64, f64, i32, Map)> =
+        vec![("f1, f2".into(), f1, f2, 0, |j, k, _| (j, k))];
+    for a in 1..=2 {
+        // j f1 + k f2 = (j + a k) f1 + k (f2 - a f1)
+        bases.push((
+            format!("f1, f2 - {a} f1"),
+            f1,
+            f2 - f64::from(a) * f1,
+            a,
+            |j, k, a| (j + a * k, k),
+        ));
+        // j f1 + k f2 = j (f1 - a f2) + (k + a j) f2
+        bases.push((
+            format!("f1 - {a} f2, f2"),
+            f1 - f64::from(a) * f2,
+            f2,
+            a,
+            |j, k, a| (j, k + a * j),
+        ));
+    }
+    let opts = InterpretOptions {
+        axis_ratios,
+        nominal_semi_axes_km: nominal,
+        ..InterpretOptions::default()
+    };
+    let mut out = Vec::new();
+    for (label, g1, g2, a, map) in bases {
+        if !(g1 >= fmin_cpd && g2 >= fmin_cpd) || (g1 - g2).abs() <= 1e-9 * g1.max(g2) {
+            continue;
+        }
+        let mapped: Vec<(i32, i32)> = terms.iter().map(|&(j, k)| map(j, k, a)).collect();
+        for reading in interpret(g1, g2, &mapped, &opts)? {
+            out.push(BasisReading {
+                basis: label.clone(),
+                g1_per_hour: per_hour(g1),
+                g2_per_hour: per_hour(g2),
+                reading,
+            });
+        }
+    }
+    // Admissible first, then fewer forbidden terms, the fitted basis before the others.
+    out.sort_by_key(|r| (!r.reading.admissible, r.reading.forbidden_terms.len()));
+    Ok(out)
+}
+
+fn reading_json(r: &BasisReading) -> Value {
+    serde_json::to_value(r).unwrap_or(Value::Null)
+}
+
+pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
+    if !(args.fmax_per_hour.is_finite() && args.fmax_per_hour > 0.0) {
+        bail!(
+            "--fmax-per-hour must be positive, got {}",
+            args.fmax_per_hour
+        );
+    }
+    for (name, v) in [
+        ("--b-over-a", &args.b_over_a),
+        ("--c-over-a", &args.c_over_a),
+    ] {
+        if v.len() != 2 {
+            bail!("{name} takes two numbers LO,HI, got {v:?}");
+        }
+    }
+    if let Some(v) = &args.semi_axes_km
+        && v.len() != 3
+    {
+        bail!("--semi-axes-km takes three numbers A,B,C, got {v:?}");
+    }
+    let loaded = load(args)?;
+    let fit_data = FitData::new(&loaded.t_days, &loaded.mag, loaded.err.as_deref())?
+        .with_groups(&loaded.block, &loaded.fit_offset)?;
+    ensure_dir(&args.out)?;
+    let opts = SearchOptions {
+        order: args.order,
+        fmax_cpd: 24.0 * args.fmax_per_hour,
+        fmin_cpd: args.fmin_per_hour.map(|f| 24.0 * f),
+        seed_peaks: args.seed_peaks,
+        extra_seeds_cpd: args.seed_per_hour.iter().map(|f| 24.0 * f).collect(),
+        max_candidates: args.candidates,
+        ..SearchOptions::default()
+    };
+    let bar = Bar::new("two-period search");
+    let analysis = analyze(&fit_data, &opts, &bar)?;
+    bar.finish();
+    let adopted = analysis.two.as_ref().unwrap_or(&analysis.single);
+
+    // Interpretations of the best two-period fit.
+    let axis_ratios = AxisRatioRange {
+        b_over_a: [args.b_over_a[0], args.b_over_a[1]],
+        c_over_a: [args.c_over_a[0], args.c_over_a[1]],
+    };
+    let nominal = args.semi_axes_km.as_ref().map(|v| [v[0], v[1], v[2]]);
+    let readings: Vec<BasisReading> = match &analysis.two {
+        Some(two) => readings_of_lattice(two, analysis.fmin_cpd, axis_ratios, nominal)?,
+        None => Vec::new(),
+    };
+
+    // Spectra of the data on the adopted zero points.
+    let t0 = fit_data
+        .t_days()
+        .iter()
+        .copied()
+        .fold(f64::INFINITY, f64::min);
+    let corrected = adopted.corrected_mag(&fit_data);
+    let t_rel: Vec<f64> = fit_data.t_days().iter().map(|t| t - t0).collect();
+    let series = TimeSeries::new(t_rel.clone(), corrected.clone(), loaded.err.clone())?;
+    let fmax_cpd = 24.0 * args.fmax_per_hour;
+    let clean_bar = Bar::new("CLEAN");
+    let cl = clean(
+        &series,
+        &CleanOptions {
+            fmax_cpd,
+            ..CleanOptions::default()
+        },
+        &clean_bar,
+    )?;
+    clean_bar.finish();
+    let wgrid = FreqGrid::new(0.0, cl.grid.df_cpd, cl.grid.n)?;
+    let window = spectral_window(&series, &wgrid, SumMethod::Direct)?.power();
+    let peaks = find_peaks(
+        &cl.grid,
+        &cl.dirty_power,
+        Some((&wgrid, &window)),
+        &PeakOptions::for_span(series.span_days()),
+    )?;
+
+    let out = |name: &str| args.out.join(name);
+    write_outputs(
+        args, &loaded, &fit_data, &analysis, &readings, &cl, &peaks, t0, &out,
+    )?;
+
+    let best_two_bic = analysis.candidates.first().map_or(f64::NAN, |c| c.fit.bic);
+    let single_best_bic = analysis.single.bic;
+    let mut summary = json!({
+        "input": args.input.display().to_string(),
+        "time_scale": loaded.time_scale,
+        "n_points": fit_data.len(),
+        "span_days": fit_data.span_days(),
+        "blocks": loaded.blocks_json,
+        "notes": loaded.notes,
+        "single_period_hours": 24.0 * analysis.single.period_days(0),
+        "single_period_sigma_hours": 24.0 * analysis.single.sigma_freqs_cpd[0]
+            / (analysis.single.freqs_cpd[0] * analysis.single.freqs_cpd[0]),
+        "single_period_doubled_from_monomodal": analysis.single_monomodal.is_some(),
+        "single": fit_json(&analysis.single, single_best_bic),
+        "single_candidates": analysis.single_candidates.iter().map(|f| fit_json(f, single_best_bic)).collect::<Vec<_>>(),
+        "single_period_rejected": analysis.single_period_rejected,
+        "delta_bic_single_minus_two": analysis.delta_bic,
+        "bic_threshold": tumble::tolerances::FIT_BIC_STRONG_EVIDENCE,
+        "fmin_per_hour": per_hour(analysis.fmin_cpd),
+        "seed_bases_per_hour": analysis.bases_cpd.iter().map(|f| per_hour(*f)).collect::<Vec<_>>(),
+        "pairs_scanned": analysis.pairs_scanned,
+        "candidates": analysis.candidates.iter().enumerate().map(|(i, c)| {
+            let mut v = fit_json(&c.fit, best_two_bic);
+            v["rank"] = json!(i + 1);
+            v["seed_per_hour"] = json!([per_hour(c.seed_cpd[0]), per_hour(c.seed_cpd[1])]);
+            v
+        }).collect::<Vec<_>>(),
+        "interpretations": readings.iter().map(reading_json).collect::<Vec<_>>(),
+        "spectrum_peaks_per_hour": peaks.iter().map(|p| json!({"freq_per_hour": per_hour(p.freq_cpd), "snr": p.snr, "power": p.power})).collect::<Vec<_>>(),
+    });
+    if let Some(two) = &analysis.two {
+        summary["f1_per_hour"] = json!(per_hour(two.freqs_cpd[0]));
+        summary["f2_per_hour"] = json!(per_hour(two.freqs_cpd[1]));
+        summary["f1_sigma_per_hour"] = json!(per_hour(two.sigma_freqs_cpd[0]));
+        summary["f2_sigma_per_hour"] = json!(per_hour(two.sigma_freqs_cpd[1]));
+        summary["two"] = fit_json(two, two.bic);
+        summary["two_terms"] = terms_json(two);
+    }
+    let text = serde_json::to_string_pretty(&summary)?;
+    write_atomic(&out("summary.json"), text.as_bytes())?;
+    if args.json {
+        outln!("{text}");
+    } else {
+        print_summary(&analysis, &readings);
+        outln!(
+            "wrote {} (report.html, summary.json, plots and tables)",
+            args.out.display()
+        );
+    }
+    Ok(())
+}
+
+fn print_summary(a: &Analysis, readings: &[BasisReading]) {
+    outln!(
+        "best single period: {:.5} h (order {}, BIC {:.1})",
+        24.0 * a.single.period_days(0),
+        a.single.order,
+        a.single.bic
+    );
+    match &a.two {
+        Some(two) => {
+            outln!(
+                "best two-period fit: f1 = {:.5} +- {:.5} /h, f2 = {:.5} +- {:.5} /h (order {}, BIC {:.1})",
+                per_hour(two.freqs_cpd[0]),
+                per_hour(two.sigma_freqs_cpd[0]),
+                per_hour(two.freqs_cpd[1]),
+                per_hour(two.sigma_freqs_cpd[1]),
+                two.order,
+                two.bic
+            );
+            outln!(
+                "BIC(single) - BIC(two) = {:.1}: single period {}",
+                a.delta_bic.unwrap_or(f64::NAN),
+                if a.single_period_rejected {
+                    "rejected"
+                } else {
+                    "not rejected (no second period needed)"
+                }
+            );
+        }
+        None => outln!("no two-period fit could be made"),
+    }
+    let admissible = readings.iter().filter(|r| r.reading.admissible).count();
+    if !readings.is_empty() {
+        outln!(
+            "{admissible} of {} physical readings admissible",
+            readings.len()
+        );
+    }
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+#[allow(clippy::too_many_arguments)]
+fn write_outputs(
+    args: &AnalyzeArgs,
+    loaded: &Loaded,
+    data: &FitData,
+    a: &Analysis,
+    readings: &[BasisReading],
+    cl: &tumble::spectra::CleanResult,
+    peaks: &[tumble::spectra::Peak],
+    t0: f64,
+    out: &dyn Fn(&str) -> PathBuf,
+) -> Result<()> {
+    let adopted = a.two.as_ref().unwrap_or(&a.single);
+    let t = data.t_days();
+    let mag = data.mag();
+    let corrected = adopted.corrected_mag(data);
+    let model: Vec<f64> = t.iter().map(|&t| adopted.model_mag(t)).collect();
+    let resid_two = adopted.residuals_mag(data);
+    let resid_single = a.single.residuals_mag(data);
+    let err = loaded
+        .err
+        .clone()
+        .unwrap_or_else(|| vec![f64::NAN; t.len()]);
+    let rows = (0..t.len()).map(|n| {
+        vec![
+            t[n],
+            mag[n],
+            err[n],
+            data.groups()[n] as f64,
+            corrected[n],
+            model[n],
+            resid_two[n],
+            resid_single[n],
+        ]
+    });
+    write_atomic(
+        &out("data_fit.csv"),
+        csv_text(
+            &[
+                "time_days",
+                "mag",
+                "mag_err",
+                "block",
+                "mag_on_reference_zero_point",
+                "model_mag",
+                "residual_mag",
+                "residual_single_mag",
+            ],
+            rows,
+        )
+        .as_bytes(),
+    )?;
+    let rows = (0..cl.grid.n).map(|k| {
+        vec![
+            per_hour(cl.grid.freq_cpd(k)),
+            cl.dirty_power[k],
+            cl.clean_power[k],
+            cl.residual_power[k],
+        ]
+    });
+    write_atomic(
+        &out("spectrum.csv"),
+        csv_text(
+            &[
+                "freq_per_hour",
+                "dirty_power",
+                "clean_power",
+                "residual_power",
+            ],
+            rows,
+        )
+        .as_bytes(),
+    )?;
+    let pg = &a.periodogram;
+    write_atomic(
+        &out("periodogram.csv"),
+        csv_text(
+            &["freq_per_hour", "lomb_scargle_power"],
+            (0..pg.grid.n).map(|k| vec![per_hour(pg.grid.freq_cpd(k)), pg.power[k]]),
+        )
+        .as_bytes(),
+    )?;
+    let best_bic = a.candidates.first().map_or(f64::NAN, |c| c.fit.bic);
+    write_atomic(
+        &out("candidates.csv"),
+        csv_text(
+            &[
+                "rank",
+                "f1_per_hour",
+                "f1_sigma_per_hour",
+                "f2_per_hour",
+                "f2_sigma_per_hour",
+                "order",
+                "chi2",
+                "reduced_chi2",
+                "bic",
+                "delta_bic",
+            ],
+            a.candidates.iter().enumerate().map(|(i, c)| {
+                vec![
+                    (i + 1) as f64,
+                    per_hour(c.fit.freqs_cpd[0]),
+                    per_hour(c.fit.sigma_freqs_cpd[0]),
+                    per_hour(c.fit.freqs_cpd[1]),
+                    per_hour(c.fit.sigma_freqs_cpd[1]),
+                    c.fit.order as f64,
+                    c.fit.chi2,
+                    c.fit.reduced_chi2,
+                    c.fit.bic,
+                    c.fit.bic - best_bic,
+                ]
+            }),
+        )
+        .as_bytes(),
+    )?;
+    write_atomic(
+        &out("interpretations.json"),
+        serde_json::to_string_pretty(readings)?.as_bytes(),
+    )?;
+
+    // Plots.
+    let f_per_hour: Vec<f64> = (0..cl.grid.n)
+        .map(|k| per_hour(cl.grid.freq_cpd(k)))
+        .collect();
+    let mut markers = Vec::new();
+    if let Some(two) = &a.two {
+        markers.push((per_hour(two.freqs_cpd[0]), "f1".to_string()));
+        markers.push((per_hour(two.freqs_cpd[1]), "f2".to_string()));
+    }
+    plot::plot_panels(
+        &out("spectrum"),
+        &[
+            Panel {
+                title: "dirty spectrum".into(),
+                x_label: "frequency (cycles/hour)",
+                y_label: "power",
+                series: vec![Series {
+                    label: "dirty",
+                    x: &f_per_hour,
+                    y: &cl.dirty_power,
+                    points: false,
+                    color: plot::GREY,
+                }],
+                markers: markers.clone(),
+                invert_y: false,
+            },
+            Panel {
+                title: "CLEAN spectrum".into(),
+                x_label: "frequency (cycles/hour)",
+                y_label: "power",
+                series: vec![Series {
+                    label: "clean",
+                    x: &f_per_hour,
+                    y: &cl.clean_power,
+                    points: false,
+                    color: plot::BLUE,
+                }],
+                markers,
+                invert_y: false,
+            },
+        ],
+    )?;
+    let folded = folded_panels(adopted, data, &corrected);
+    let panels: Vec<Panel> = folded
+        .iter()
+        .map(|(title, px, py, cx, cy)| Panel {
+            title: title.clone(),
+            x_label: "phase",
+            y_label: "mag",
+            series: vec![
+                Series {
+                    label: "data",
+                    x: px,
+                    y: py,
+                    points: true,
+                    color: plot::BLUE,
+                },
+                Series {
+                    label: "fit",
+                    x: cx,
+                    y: cy,
+                    points: false,
+                    color: plot::RED,
+                },
+            ],
+            markers: Vec::new(),
+            invert_y: true,
+        })
+        .collect();
+    plot::plot_panels(&out("folded"), &panels)?;
+    let t_rel: Vec<f64> = t.iter().map(|x| x - t0).collect();
+    plot::plot_panels(
+        &out("residuals"),
+        &[Panel {
+            title: format!(
+                "residuals of the {} fit (rms {:.4} mag)",
+                if adopted.is_two_period() {
+                    "two-period"
+                } else {
+                    "single-period"
+                },
+                adopted.rms_residual_mag
+            ),
+            x_label: "time - first point (days)",
+            y_label: "residual (mag)",
+            series: vec![Series {
+                label: "residual",
+                x: &t_rel,
+                y: &resid_two,
+                points: true,
+                color: plot::BLUE,
+            }],
+            markers: Vec::new(),
+            invert_y: true,
+        }],
+    )?;
+    let html = report_html(args, loaded, data, a, readings, peaks);
+    write_atomic(&out("report.html"), html.as_bytes())?;
+    Ok(())
+}
+
+type FoldedPanel = (String, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>);
+
+/// Pravec et al.'s display of a two-period fit: for each period, the data less every other term,
+/// folded on that period, with that period's own terms drawn over it.
+fn folded_panels(fit: &Fit, data: &FitData, corrected: &[f64]) -> Vec<FoldedPanel> {
+    let t = data.t_days();
+    let n_periods = fit.freqs_cpd.len();
+    (0..n_periods)
+        .map(|q| {
+            let own = |term: tumble::fitting::Term| {
+                if n_periods == 1 {
+                    true
+                } else if q == 0 {
+                    term.k == 0
+                } else {
+                    term.j == 0
+                }
+            };
+            let p = fit.period_days(q);
+            let (mut px, mut py) = (Vec::new(), Vec::new());
+            for (n, &tn) in t.iter().enumerate() {
+                let others = fit.model_mag(tn) - fit.c0_mag - fit.partial_mag(tn, own);
+                px.push(((tn - fit.t_ref_days) / p).rem_euclid(1.0));
+                py.push(corrected[n] - others);
+            }
+            let cx: Vec<f64> = (0..=400).map(|i| i as f64 / 400.0).collect();
+            let cy = cx
+                .iter()
+                .map(|&ph| fit.c0_mag + fit.partial_mag(fit.t_ref_days + ph * p, own))
+                .collect();
+            (
+                format!("P{} = {:.5} h (other terms subtracted)", q + 1, 24.0 * p),
+                px,
+                py,
+                cx,
+                cy,
+            )
+        })
+        .collect()
+}
+
+fn report_html(
+    args: &AnalyzeArgs,
+    loaded: &Loaded,
+    data: &FitData,
+    a: &Analysis,
+    readings: &[BasisReading],
+    peaks: &[tumble::spectra::Peak],
+) -> String {
+    let mut h = String::new();
+    let _ = write!(
+        h,
+        "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>tumble analyze</title>\
+         <style>body{{font-family:sans-serif;max-width:1100px;margin:auto}}table{{border-collapse:collapse}}\
+         td,th{{border:1px solid #ccc;padding:2px 6px;text-align:right}}</style></head><body>\
+         <h1>tumble analyze: {}</h1><p>{} points over {:.3} d ({}), {} block(s); lowest base frequency searched {:.5}/h.</p>",
+        escape(&args.input.display().to_string()),
+        data.len(),
+        data.span_days(),
+        escape(&loaded.time_scale),
+        loaded.fit_offset.len(),
+        per_hour(a.fmin_cpd)
+    );
+    if !loaded.notes.is_empty() {
+        h.push_str("<h2>Notes on the input</h2><ul>");
+        for n in &loaded.notes {
+            let _ = write!(h, "<li>{}</li>", escape(n));
+        }
+        h.push_str("</ul>");
+    }
+    let s = &a.single;
+    let _ = write!(
+        h,
+        "<h2>One period or two</h2><p>Best single period: <b>{:.5} &plusmn; {:.5} h</b> (order {}, BIC {:.1}, rms {:.4} mag){}.</p>",
+        24.0 * s.period_days(0),
+        24.0 * s.sigma_freqs_cpd[0] / (s.freqs_cpd[0] * s.freqs_cpd[0]),
+        s.order,
+        s.bic,
+        s.rms_residual_mag,
+        if a.single_monomodal.is_some() {
+            " &mdash; doubled from a single-peaked fit of large amplitude"
+        } else {
+            ""
+        }
+    );
+    if let Some(two) = &a.two {
+        let _ = write!(
+            h,
+            "<p>Best two-period fit: f1 = <b>{:.5} &plusmn; {:.5}</b>/h (P1 = {:.4} h), f2 = <b>{:.5} &plusmn; {:.5}</b>/h (P2 = {:.4} h), order {}, BIC {:.1}, rms {:.4} mag.</p>\
+             <p>BIC(single) &minus; BIC(two) = {:.1}: the single period is <b>{}</b> (threshold {}).</p>",
+            per_hour(two.freqs_cpd[0]),
+            per_hour(two.sigma_freqs_cpd[0]),
+            24.0 * two.period_days(0),
+            per_hour(two.freqs_cpd[1]),
+            per_hour(two.sigma_freqs_cpd[1]),
+            24.0 * two.period_days(1),
+            two.order,
+            two.bic,
+            two.rms_residual_mag,
+            a.delta_bic.unwrap_or(f64::NAN),
+            if a.single_period_rejected {
+                "rejected"
+            } else {
+                "not rejected"
+            },
+            tumble::tolerances::FIT_BIC_STRONG_EVIDENCE
+        );
+        h.push_str("<h3>Significant terms</h3><table><tr><th>j</th><th>k</th><th>freq (/h)</th><th>amplitude (mag)</th><th>S/N</th></tr>");
+        for t in two.terms.iter().filter(|t| t.significant) {
+            let _ = write!(
+                h,
+                "<tr><td>{}</td><td>{}</td><td>{:.5}</td><td>{:.4}</td><td>{:.1}</td></tr>",
+                t.term.j,
+                t.term.k,
+                per_hour(t.freq_cpd.abs()),
+                t.amplitude_mag,
+                t.snr
+            );
+        }
+        h.push_str("</table>");
+    }
+    h.push_str("<h2>Two-period candidates</h2><table><tr><th>rank</th><th>f1 (/h)</th><th>f2 (/h)</th><th>P1 (h)</th><th>P2 (h)</th><th>BIC</th><th>&Delta;BIC</th><th>reduced &chi;&sup2;</th></tr>");
+    let best = a.candidates.first().map_or(0.0, |c| c.fit.bic);
+    for (i, c) in a.candidates.iter().enumerate() {
+        let _ = write!(
+            h,
+            "<tr><td>{}</td><td>{:.5}</td><td>{:.5}</td><td>{:.4}</td><td>{:.4}</td><td>{:.1}</td><td>{:.1}</td><td>{:.3}</td></tr>",
+            i + 1,
+            per_hour(c.fit.freqs_cpd[0]),
+            per_hour(c.fit.freqs_cpd[1]),
+            24.0 * c.fit.period_days(0),
+            24.0 * c.fit.period_days(1),
+            c.fit.bic,
+            c.fit.bic - best,
+            c.fit.reduced_chi2
+        );
+    }
+    h.push_str("</table><p>Candidates within &Delta;BIC &lt; 10 of the best are not distinguished by these data.</p>");
+    if !readings.is_empty() {
+        h.push_str("<h2>Physical readings of (f1, f2)</h2><table><tr><th>reading</th><th>admissible</th><th>fraction of shapes</th><th>ellipsoid-forbidden terms</th><th>why not / solved state</th></tr>");
+        for br in readings {
+            let r = &br.reading;
+            let detail = match (&r.reason, &r.state) {
+                (Some(reason), _) => escape(reason),
+                (None, Some(st)) => format!(
+                    "x = {:.4}, k&sup2; = {:.4}, theta {:.1}&ndash;{:.1} deg at semi-axes {:.3}, {:.3}, {:.3}",
+                    st.x,
+                    st.k2,
+                    st.theta_min_deg,
+                    st.theta_max_deg,
+                    st.semi_axes_km[0],
+                    st.semi_axes_km[1],
+                    st.semi_axes_km[2]
+                ),
+                _ => String::new(),
+            };
+            let _ = write!(
+                h,
+                "<tr><td style=\"text-align:left\">[{}] {}</td><td>{}</td><td>{:.2}</td><td>{}</td><td style=\"text-align:left\">{}</td></tr>",
+                escape(&br.basis),
+                escape(&r.description),
+                if r.admissible { "yes" } else { "no" },
+                r.admissible_fraction,
+                r.forbidden_terms.len(),
+                detail
+            );
+        }
+        h.push_str("</table>");
+    }
+    h.push_str("<h2>Spectrum peaks (dirty)</h2><table><tr><th>freq (/h)</th><th>period (h)</th><th>S/N</th></tr>");
+    for p in peaks.iter().take(15) {
+        let _ = write!(
+            h,
+            "<tr><td>{:.5}</td><td>{:.4}</td><td>{:.1}</td></tr>",
+            per_hour(p.freq_cpd),
+            24.0 / p.freq_cpd,
+            p.snr
+        );
+    }
+    h.push_str("</table><h2>Plots</h2><img src=\"folded.svg\" width=\"100%\"><img src=\"spectrum.svg\" width=\"100%\"><img src=\"residuals.svg\" width=\"100%\"></body></html>");
+    h
+}

@@ -1,0 +1,233 @@
+//! `tumble analyze`: a simulated tumbler recovered through simulate + observe + analyze, the
+//! 'Oumuamua compilation, the two ALCDEF principal-axis rotators, and bad input.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use assert_cmd::Command;
+use serde_json::Value;
+
+fn tumble() -> Command {
+    Command::cargo_bin("tumble").expect("binary built")
+}
+
+fn shared(rel: &str) -> Option<PathBuf> {
+    let p = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/")).join(rel);
+    if p.exists() {
+        Some(p)
+    } else {
+        eprintln!("skipped: {} is absent", p.display());
+        None
+    }
+}
+
+fn analyze_json(input: &Path, out: &Path, extra: &[&str]) -> Value {
+    let o = tumble()
+        .arg("analyze")
+        .arg(input)
+        .arg("--out")
+        .arg(out)
+        .arg("--json")
+        .args(extra)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in [
+        "report.html",
+        "summary.json",
+        "folded.png",
+        "folded.svg",
+        "spectrum.svg",
+        "residuals.svg",
+        "candidates.csv",
+        "data_fit.csv",
+        "spectrum.csv",
+        "interpretations.json",
+    ] {
+        assert!(out.join(f).exists(), "{f} missing");
+    }
+    serde_json::from_slice(&o.stdout).expect("--json prints JSON")
+}
+
+fn f(v: &Value, key: &str) -> f64 {
+    v[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key} missing in {v}"))
+}
+
+/// Recovery of a known LAM state (Table-1-like, 6:5:3 ellipsoid, Lambert, 12 days at 10 min,
+/// 8-hour nights, 20% losses, 0.01 mag noise).
+#[test]
+fn simulated_tumbler_is_recovered_with_its_true_reading() {
+    let dir = tempfile::tempdir().unwrap();
+    let (p_phi_l, p_psi) = (0.171, 0.493);
+    let scenario = format!(
+        r#"
+[shape]
+kind = "ellipsoid"
+semi_axes_km = [6.0, 5.0, 3.0]
+[spin]
+mode = "LAM"
+p_phi_l_days = {p_phi_l}
+p_psi_l_days = {p_psi}
+[geometry]
+observer = [0.8, 0.0, 0.6]
+sun = [0.8, 0.05, 0.6]
+[scattering]
+law = "lambert"
+[times]
+start_days = 0.0
+end_days = 12.0
+step_minutes = 10.0
+"#
+    );
+    let s = dir.path().join("s.toml");
+    fs::write(&s, scenario).unwrap();
+    let sim = dir.path().join("sim");
+    let o = tumble()
+        .args(["simulate"])
+        .arg(&s)
+        .arg("--out")
+        .arg(&sim)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let obs = dir.path().join("obs.csv");
+    let o = tumble()
+        .arg("observe")
+        .arg(sim.join("lightcurve.csv"))
+        .arg("--out")
+        .arg(&obs)
+        .args([
+            "--seed",
+            "7",
+            "--noise-mag",
+            "0.01",
+            "--drop-fraction",
+            "0.2",
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let j = analyze_json(&obs, &dir.path().join("an"), &["--semi-axes-km", "6,5,3"]);
+    assert_eq!(j["single_period_rejected"], true);
+    let (f1, f2) = (f(&j, "f1_per_hour"), f(&j, "f2_per_hour"));
+    let (s1, s2) = (f(&j, "f1_sigma_per_hour"), f(&j, "f2_sigma_per_hour"));
+    let f_phi_l = 1.0 / (24.0 * p_phi_l);
+    let f_psi = 1.0 / (24.0 * p_psi);
+    // The fitted lattice: each base is a small combination n f_phi_L + m f_psi of the truth, to
+    // within 3 standard errors (n, m up to 3).
+    for (name, fb, sb) in [("f1", f1, s1), ("f2", f2, s2)] {
+        let best = (-3..=3)
+            .flat_map(|n| (-3..=3).map(move |m| (n, m)))
+            .map(|(n, m)| (f64::from(n) * f_phi_l + f64::from(m) * f_psi - fb).abs())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            best <= 3.0 * sb,
+            "{name} = {fb}/h is {best} from every combination (sigma {sb})"
+        );
+    }
+    // The true reading is admissible, its periods within 3 sigma (propagated through the basis:
+    // g = f2 - a f1 has sigma <= s2 + a s1; a psi multiplier of 2 halves it).
+    let readings = j["interpretations"].as_array().unwrap();
+    let tol_f = 3.0 * (s2 + 2.0 * s1);
+    let truth = readings.iter().find(|r| {
+        r["mode"] == "LAM"
+            && r["convention"] == "L"
+            && r["admissible"] == true
+            && (1.0 / (24.0 * f(r, "p_phi_l_days")) - f_phi_l).abs() <= tol_f
+            && (1.0 / (24.0 * f(r, "p_psi_days")) - f_psi).abs() <= tol_f
+    });
+    let truth = truth.unwrap_or_else(|| {
+        panic!(
+            "no admissible LAM L reading near P_phi_L = {p_phi_l} d, P_psi = {p_psi} d:\n{}",
+            serde_json::to_string_pretty(readings).unwrap()
+        )
+    });
+    // Solved at the true shape, the ellipsoid forbids none of the significant terms.
+    assert_eq!(truth["forbidden_terms"].as_array().unwrap().len(), 0);
+    assert!(truth["state"].is_object());
+}
+
+/// 'Oumuamua (Fraser et al. 2018, H_r): the single period is rejected and a two-period solution
+/// within 0.003/h of (0.126, 0.135)/h is among the candidates that the data do not distinguish
+/// from the best (Delta BIC < 10).
+#[test]
+fn oumuamua_rejects_one_period_and_finds_frasers_pair() {
+    let Some(csv) = shared("real-data/oumuamua/fraser2018/fraser2018_suppl_table1.csv") else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let j = analyze_json(&csv, dir.path(), &["--mag-col", "H_r"]);
+    assert_eq!(j["time_scale"], "MJD");
+    assert_eq!(j["single_period_rejected"], true);
+    assert!(f(&j, "delta_bic_single_minus_two") > 100.0);
+    let cands = j["candidates"].as_array().unwrap();
+    eprintln!("'Oumuamua candidates (f1, f2 per hour, Delta BIC):");
+    for c in cands {
+        eprintln!(
+            "  {:.5} {:.5} {:.1}",
+            f(c, "f1_per_hour"),
+            f(c, "f2_per_hour"),
+            f(c, "delta_bic")
+        );
+    }
+    let hit = cands.iter().find(|c| {
+        f(c, "delta_bic") < 10.0
+            && (f(c, "f1_per_hour") - 0.126).abs() < 0.003
+            && (f(c, "f2_per_hour") - 0.135).abs() < 0.003
+    });
+    assert!(hit.is_some(), "no candidate near (0.126, 0.135)/h");
+}
+
+/// The two ALCDEF principal-axis rotators: one period, close to the published one.
+#[test]
+fn alcdef_principal_axis_rotators_need_one_period() {
+    for (file, published_h) in [
+        ("ALCDEF_999_Zachia_20170614_142554.txt", 22.837),
+        ("ALCDEF_1_Ceres.TXT", 9.07417),
+    ] {
+        let Some(path) = shared(&format!("real-data/alcdef/{file}")) else {
+            return;
+        };
+        let dir = tempfile::tempdir().unwrap();
+        let j = analyze_json(&path, dir.path(), &[]);
+        let p = f(&j, "single_period_hours");
+        let sp = f(&j, "single_period_sigma_hours");
+        eprintln!(
+            "{file}: {p:.5} +- {sp:.5} h, published {published_h} h ({:+.3}%, {:+.1} sigma); \
+             BIC(single) - BIC(two) = {:.1}",
+            100.0 * (p / published_h - 1.0),
+            (p - published_h) / sp,
+            f(&j, "delta_bic_single_minus_two")
+        );
+        assert_eq!(j["single_period_rejected"], false, "{file}");
+        // These few short nights (4 and 5 of 1.3-5 h) fix the period to a few tenths of a per
+        // cent: within 1% of the published period, and within 4 of its own standard errors.
+        assert!((p / published_h - 1.0).abs() < 0.01, "{file}: {p} h");
+        assert!((p - published_h).abs() < 4.0 * sp, "{file}: {p} +- {sp} h");
+    }
+}
+
+#[test]
+fn bad_alcdef_names_the_line_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("bad.txt");
+    fs::write(
+        &f,
+        "STARTMETADATA\nOBJECTNAME=X\nDELIMITER=PIPE\nENDMETADATA\nDATA=2451910.6|17.8|0.02\nDATA=2451910.7|oops|0.02\nENDDATA\n",
+    )
+    .unwrap();
+    let out = dir.path().join("out");
+    let o = tumble()
+        .arg("analyze")
+        .arg(&f)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("bad.txt:6"), "{err}");
+    assert!(!out.join("report.html").exists());
+}

@@ -1,0 +1,370 @@
+//! Fourier-series models at fixed frequencies: design, weighted linear least squares, and the
+//! Levenberg-Marquardt refinement of the frequencies with all coefficients.
+
+use std::f64::consts::TAU;
+
+use nalgebra::{DMatrix, DVector};
+
+use super::{FitData, FitError, Term, TermFit};
+use crate::tolerances::{FIT_LM_MAX_ITERATIONS, FIT_LM_REL_CHI2_CHANGE, FIT_SIGNIFICANT_TERM_SNR};
+
+/// The Fourier terms of a one- (`two = false`) or two-period series of (total) order `order`:
+/// `(j, 0)` for `j = 1..=order`, or every `(j, k)` with `|j| + |k| <= order`, `j >= 0`, and `k > 0`
+/// when `j = 0` (each frequency once, with the sign that makes it positive when `f1 < f2` would
+/// not matter: cosine and sine of `-f` span the same space as those of `f`).
+pub fn terms(order: usize, two: bool) -> Vec<Term> {
+    let m = order as i32;
+    let mut out = Vec::new();
+    if !two {
+        for j in 1..=m {
+            out.push(Term { j, k: 0 });
+        }
+        return out;
+    }
+    for k in 1..=m {
+        out.push(Term { j: 0, k });
+    }
+    for j in 1..=m {
+        let r = m - j;
+        for k in -r..=r {
+            out.push(Term { j, k });
+        }
+    }
+    out
+}
+
+/// Column layout of a design: `[C0, offsets..., cos_1, sin_1, cos_2, sin_2, ...]`.
+pub(super) struct Layout {
+    pub n_offsets: usize,
+    pub terms: Vec<Term>,
+}
+
+impl Layout {
+    pub fn n_linear(&self) -> usize {
+        1 + self.n_offsets + 2 * self.terms.len()
+    }
+    fn term_col(&self, i: usize) -> usize {
+        1 + self.n_offsets + 2 * i
+    }
+}
+
+/// Phase of term `(j, k)` in radians at `t` (days from the reference time).
+#[inline]
+fn phase(term: Term, freqs_cpd: &[f64], t: f64) -> f64 {
+    let f = f64::from(term.j) * freqs_cpd[0]
+        + if freqs_cpd.len() > 1 {
+            f64::from(term.k) * freqs_cpd[1]
+        } else {
+            0.0
+        };
+    TAU * f * t
+}
+
+/// Fill one design row; `row.len() == layout.n_linear()`.
+#[inline]
+fn design_row(data: &FitData, layout: &Layout, freqs_cpd: &[f64], n: usize, row: &mut [f64]) {
+    row.fill(0.0);
+    row[0] = 1.0;
+    if let Some(col) = data.offset_col[data.group[n]] {
+        row[1 + col] = 1.0;
+    }
+    let t = data.t[n];
+    for (i, &term) in layout.terms.iter().enumerate() {
+        let (s, c) = phase(term, freqs_cpd, t).sin_cos();
+        let col = layout.term_col(i);
+        row[col] = c;
+        row[col + 1] = s;
+    }
+}
+
+/// Weighted chi-square of the best linear fit at fixed frequencies, by the normal equations
+/// (the fast route of the searches). `None` when the normal matrix is not positive definite
+/// (degenerate frequencies or too few points).
+pub(super) fn chi2_at(data: &FitData, layout: &Layout, freqs_cpd: &[f64]) -> Option<f64> {
+    let p = layout.n_linear();
+    if data.len() <= p {
+        return None;
+    }
+    let mut normal = vec![0.0; p * p];
+    let mut rhs = vec![0.0; p];
+    let mut yy = 0.0;
+    let mut row = vec![0.0; p];
+    for n in 0..data.len() {
+        design_row(data, layout, freqs_cpd, n, &mut row);
+        let w = data.w[n];
+        let y = data.y[n];
+        yy += w * y * y;
+        for a in 0..p {
+            let wa = w * row[a];
+            if wa == 0.0 {
+                continue;
+            }
+            rhs[a] += wa * y;
+            let dst = &mut normal[a * p..a * p + p];
+            for (d, &rb) in dst[a..].iter_mut().zip(&row[a..]) {
+                *d += wa * rb;
+            }
+        }
+    }
+    for a in 0..p {
+        for b in 0..a {
+            normal[a * p + b] = normal[b * p + a];
+        }
+    }
+    let m = DMatrix::from_row_slice(p, p, &normal);
+    let chol = m.cholesky()?;
+    let b = DVector::from_vec(rhs);
+    let c = chol.solve(&b);
+    let chi2 = yy - b.dot(&c);
+    // Rounding can push a near-perfect fit slightly below zero.
+    Some(chi2.max(0.0))
+}
+
+/// The full weighted design matrix `sqrt(w) A` and `sqrt(w) y`.
+fn weighted_design(
+    data: &FitData,
+    layout: &Layout,
+    freqs_cpd: &[f64],
+) -> (DMatrix<f64>, DVector<f64>) {
+    let p = layout.n_linear();
+    let mut a = DMatrix::zeros(data.len(), p);
+    let mut row = vec![0.0; p];
+    for n in 0..data.len() {
+        design_row(data, layout, freqs_cpd, n, &mut row);
+        let sw = data.w[n].sqrt();
+        for (col, &v) in row.iter().enumerate() {
+            a[(n, col)] = sw * v;
+        }
+    }
+    let y = DVector::from_iterator(
+        data.len(),
+        (0..data.len()).map(|n| data.w[n].sqrt() * data.y[n]),
+    );
+    (a, y)
+}
+
+/// Linear coefficients by SVD (robust to near-degenerate columns), at fixed frequencies.
+fn linear_coefficients(
+    data: &FitData,
+    layout: &Layout,
+    freqs_cpd: &[f64],
+) -> Result<DVector<f64>, FitError> {
+    let (a, y) = weighted_design(data, layout, freqs_cpd);
+    let svd = a.svd(true, true);
+    let smax = svd.singular_values.max();
+    let eps = smax * (data.len().max(layout.n_linear()) as f64) * f64::EPSILON;
+    svd.solve(&y, eps).map_err(|_| FitError::Singular {
+        what: "the linear least-squares problem",
+    })
+}
+
+/// Model values (without the data's mean, which `FitData` removed) for parameters
+/// `[linear..., freqs...]`, and the Jacobian if asked.
+fn model_and_jacobian(
+    data: &FitData,
+    layout: &Layout,
+    lin: &[f64],
+    freqs_cpd: &[f64],
+    jac: Option<&mut DMatrix<f64>>,
+) -> Vec<f64> {
+    let p = layout.n_linear();
+    let nf = freqs_cpd.len();
+    let mut out = vec![0.0; data.len()];
+    let mut row = vec![0.0; p];
+    let mut jac = jac;
+    for n in 0..data.len() {
+        design_row(data, layout, freqs_cpd, n, &mut row);
+        let value: f64 = row.iter().zip(lin).map(|(a, c)| a * c).sum();
+        out[n] = value;
+        if let Some(j) = jac.as_deref_mut() {
+            let sw = data.w[n].sqrt();
+            for (col, &v) in row.iter().enumerate() {
+                j[(n, col)] = sw * v;
+            }
+            let t = data.t[n];
+            let mut df = [0.0; 2];
+            for (i, &term) in layout.terms.iter().enumerate() {
+                let col = layout.term_col(i);
+                let (c, s) = (row[col], row[col + 1]);
+                // d/dphi of C cos(phi) + S sin(phi); dphi/df_q = 2 pi mult_q t.
+                let d = -lin[col] * s + lin[col + 1] * c;
+                df[0] += d * TAU * f64::from(term.j) * t;
+                if nf > 1 {
+                    df[1] += d * TAU * f64::from(term.k) * t;
+                }
+            }
+            for (q, &v) in df.iter().take(nf).enumerate() {
+                j[(n, p + q)] = sw * v;
+            }
+        }
+    }
+    out
+}
+
+fn chi2_of(data: &FitData, model: &[f64]) -> f64 {
+    model
+        .iter()
+        .enumerate()
+        .map(|(n, m)| {
+            let r = data.y[n] - m;
+            data.w[n] * r * r
+        })
+        .sum()
+}
+
+/// Result of a refinement, before it is dressed as a [`super::Fit`].
+pub(super) struct Refined {
+    pub lin: Vec<f64>,
+    pub freqs_cpd: Vec<f64>,
+    pub chi2: f64,
+    /// Covariance of `[linear..., freqs...]`, unscaled: `(J^T W J)^-1`.
+    pub cov_unscaled: DMatrix<f64>,
+    pub iterations: usize,
+}
+
+/// Levenberg-Marquardt on all parameters (coefficients and frequencies), started from the
+/// linear solution at `freqs_cpd`. With `refine_freqs = false` the frequencies stay fixed and the
+/// result is the linear fit with its covariance.
+pub(super) fn refine(
+    data: &FitData,
+    layout: &Layout,
+    freqs_cpd: &[f64],
+    refine_freqs: bool,
+) -> Result<Refined, FitError> {
+    let p = layout.n_linear();
+    let nf = if refine_freqs { freqs_cpd.len() } else { 0 };
+    let np = p + nf;
+    if data.len() <= np {
+        return Err(FitError::TooFewPoints {
+            points: data.len(),
+            parameters: np,
+        });
+    }
+    let mut lin: Vec<f64> = linear_coefficients(data, layout, freqs_cpd)?
+        .iter()
+        .copied()
+        .collect();
+    let mut freqs = freqs_cpd.to_vec();
+    let mut jac = DMatrix::zeros(data.len(), p + freqs.len());
+    let mut model = model_and_jacobian(data, layout, &lin, &freqs, Some(&mut jac));
+    let mut chi2 = chi2_of(data, &model);
+    let mut lambda = 1e-3;
+    let mut iterations = 0;
+    if nf > 0 {
+        for it in 0..FIT_LM_MAX_ITERATIONS {
+            iterations = it + 1;
+            let j = jac.columns(0, np);
+            let jtj = j.transpose() * j;
+            let r = DVector::from_iterator(
+                data.len(),
+                (0..data.len()).map(|n| data.w[n].sqrt() * (data.y[n] - model[n])),
+            );
+            let g = j.transpose() * r;
+            let mut improved = false;
+            for _ in 0..20 {
+                let mut a = jtj.clone();
+                for d in 0..np {
+                    a[(d, d)] += lambda * jtj[(d, d)].max(f64::MIN_POSITIVE);
+                }
+                let Some(chol) = a.cholesky() else {
+                    lambda *= 10.0;
+                    continue;
+                };
+                let step = chol.solve(&g);
+                let trial_lin: Vec<f64> = (0..p).map(|i| lin[i] + step[i]).collect();
+                let trial_f: Vec<f64> = (0..nf).map(|q| freqs[q] + step[p + q]).collect();
+                let trial_model = model_and_jacobian(data, layout, &trial_lin, &trial_f, None);
+                let trial_chi2 = chi2_of(data, &trial_model);
+                if trial_chi2.is_finite() && trial_chi2 <= chi2 {
+                    let rel = (chi2 - trial_chi2) / chi2.max(f64::MIN_POSITIVE);
+                    lin = trial_lin;
+                    freqs = trial_f;
+                    model = model_and_jacobian(data, layout, &lin, &freqs, Some(&mut jac));
+                    chi2 = trial_chi2;
+                    lambda = (lambda * 0.1).max(1e-12);
+                    improved = rel > FIT_LM_REL_CHI2_CHANGE;
+                    break;
+                }
+                lambda *= 10.0;
+            }
+            if !improved {
+                break;
+            }
+        }
+    }
+    let j = jac.columns(0, np);
+    let jtj = j.transpose() * j;
+    let cov_unscaled = jtj.try_inverse().ok_or(FitError::Singular {
+        what: "the covariance (normal) matrix",
+    })?;
+    Ok(Refined {
+        lin,
+        freqs_cpd: freqs,
+        chi2,
+        cov_unscaled,
+        iterations,
+    })
+}
+
+/// Amplitude `sqrt(C^2 + S^2)` of each term with its standard error by the delta method, and the
+/// significance flag `amplitude / sigma >= FIT_SIGNIFICANT_TERM_SNR`.
+pub(super) fn term_fits(
+    layout: &Layout,
+    lin: &[f64],
+    cov: &DMatrix<f64>,
+    freqs_cpd: &[f64],
+) -> Vec<TermFit> {
+    layout
+        .terms
+        .iter()
+        .enumerate()
+        .map(|(i, &term)| {
+            let col = layout.term_col(i);
+            let (c, s) = (lin[col], lin[col + 1]);
+            let amp = c.hypot(s);
+            let var = if amp > 0.0 {
+                (c * c * cov[(col, col)]
+                    + s * s * cov[(col + 1, col + 1)]
+                    + 2.0 * c * s * cov[(col, col + 1)])
+                    / (amp * amp)
+            } else {
+                0.5 * (cov[(col, col)] + cov[(col + 1, col + 1)])
+            };
+            let sigma = var.max(0.0).sqrt();
+            let snr = if sigma > 0.0 {
+                amp / sigma
+            } else {
+                f64::INFINITY
+            };
+            let freq = f64::from(term.j) * freqs_cpd[0]
+                + freqs_cpd.get(1).map_or(0.0, |f2| f64::from(term.k) * f2);
+            TermFit {
+                term,
+                freq_cpd: freq,
+                cos_mag: c,
+                sin_mag: s,
+                amplitude_mag: amp,
+                sigma_amplitude_mag: sigma,
+                snr,
+                significant: snr >= FIT_SIGNIFICANT_TERM_SNR,
+            }
+        })
+        .collect()
+}
+
+/// The smallest `|a f1 + b f2|` over `0 < |a| + |b| <= 2 order`: below about half a resolution
+/// element two columns of the two-period design (or one column and the constant) are the same
+/// sinusoid over the data span and the fit is degenerate.
+pub fn min_combination_cpd(f1_cpd: f64, f2_cpd: f64, order: usize) -> f64 {
+    let m = 2 * order as i32;
+    let mut best = f64::INFINITY;
+    for a in 0..=m {
+        for b in -m..=m {
+            if a + b.abs() == 0 || a + b.abs() > m || (a == 0 && b < 0) {
+                continue;
+            }
+            best = best.min((f64::from(a) * f1_cpd + f64::from(b) * f2_cpd).abs());
+        }
+    }
+    best
+}

@@ -1,0 +1,421 @@
+//! The search for the best one- and two-period fits, seeded from the peaks of a Lomb-Scargle
+//! periodogram.
+//!
+//! 1. **Seeds.** The generalised Lomb-Scargle periodogram of the block-centred data from `1/T` to
+//!    `fmax` (`1/(10 T)` steps); its strongest peaks `f_p` give the base candidates `f_p` and
+//!    `f_p/2` (a double-peaked lightcurve puts its strongest peak at twice the base frequency).
+//! 2. **One period.** Each base candidate: a scan of `+-box` at `0.05/T` with the order-4 series,
+//!    then Levenberg-Marquardt; the three best are refitted at every order `1..=single_max_order`
+//!    and the lowest BIC wins.
+//! 3. **Two periods.** Every non-degenerate pair of base candidates: a grid scan of the box
+//!    `+-box` around the pair with the `search_order` series, Levenberg-Marquardt at `order` from
+//!    the grid's best point; the refined solutions, freed of duplicates, are the candidates, ranked
+//!    by BIC (all at the same order, so by chi-square). The best is refitted at orders `2..=order`.
+
+use rayon::prelude::*;
+
+use super::model::{self, Layout, min_combination_cpd, terms};
+use super::{Fit, FitData, FitError, fit};
+use crate::progress::Progress;
+use crate::spectra::{
+    FreqGrid, LombScargleOptions, Peak, PeakOptions, Periodogram, find_peaks, lomb_scargle,
+};
+use crate::timeseries::TimeSeries;
+use crate::tolerances::{
+    FIT_BIC_STRONG_EVIDENCE, FIT_MIN_COMBINATION_RESOLUTIONS, MONOMODAL_MAX_AMPLITUDE_MAG,
+};
+
+/// Options of [`analyze`]. Widths and steps are in units of the resolution `1/T`.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct SearchOptions {
+    /// Highest order of the two-period series (default 4, as Pravec et al. 2005 use).
+    pub order: usize,
+    /// Order of the two-period grid scans (default 3: the scans are the cost).
+    pub search_order: usize,
+    /// Highest order tried for the single-period series (default 8).
+    pub single_max_order: usize,
+    /// Lowest base frequency, c/d (default `0.5/T`).
+    pub fmin_cpd: Option<f64>,
+    /// Highest frequency of the seed periodogram, c/d (default 50).
+    pub fmax_cpd: f64,
+    /// Number of periodogram peaks that seed the search (default 6).
+    pub seed_peaks: usize,
+    /// Further base frequencies to try, c/d (e.g. published values).
+    pub extra_seeds_cpd: Vec<f64>,
+    /// Two-period candidates kept (default 10).
+    pub max_candidates: usize,
+    /// Half width of the scan box around each seed (default 1).
+    pub box_half_width_resolutions: f64,
+    /// Step of the two-period scan (default 0.25).
+    pub box_step_resolutions: f64,
+}
+
+impl Default for SearchOptions {
+    fn default() -> Self {
+        SearchOptions {
+            order: 4,
+            search_order: 3,
+            single_max_order: 8,
+            fmin_cpd: None,
+            fmax_cpd: 50.0,
+            seed_peaks: 6,
+            extra_seeds_cpd: Vec::new(),
+            max_candidates: 10,
+            box_half_width_resolutions: 1.0,
+            box_step_resolutions: 0.25,
+        }
+    }
+}
+
+impl SearchOptions {
+    fn validate(&self) -> Result<(), FitError> {
+        let bad = |name, value: f64, reason| {
+            Err(FitError::InvalidParameter {
+                name,
+                value,
+                reason,
+            })
+        };
+        if !(2..=12).contains(&self.order) {
+            return bad("order", self.order as f64, "must be in 2..=12");
+        }
+        if !(1..=self.order).contains(&self.search_order) {
+            return bad(
+                "search_order",
+                self.search_order as f64,
+                "must be in 1..=order",
+            );
+        }
+        if !(1..=24).contains(&self.single_max_order) {
+            return bad(
+                "single_max_order",
+                self.single_max_order as f64,
+                "must be in 1..=24",
+            );
+        }
+        if !(self.fmax_cpd.is_finite() && self.fmax_cpd > 0.0) {
+            return bad("fmax_cpd", self.fmax_cpd, "must be positive");
+        }
+        if let Some(f) = self.fmin_cpd
+            && !(f.is_finite() && f > 0.0 && f < self.fmax_cpd)
+        {
+            return bad("fmin_cpd", f, "must be positive and below fmax_cpd");
+        }
+        if self.seed_peaks == 0 && self.extra_seeds_cpd.is_empty() {
+            return bad(
+                "seed_peaks",
+                0.0,
+                "no seeds: give seed peaks or extra seeds",
+            );
+        }
+        for &f in &self.extra_seeds_cpd {
+            if !(f.is_finite() && f > 0.0) {
+                return bad("extra seed (c/d)", f, "must be positive");
+            }
+        }
+        if self.max_candidates == 0 {
+            return bad("max_candidates", 0.0, "must be at least 1");
+        }
+        let w = self.box_half_width_resolutions;
+        let s = self.box_step_resolutions;
+        if !(w.is_finite() && w > 0.0 && w <= 10.0) {
+            return bad("box_half_width_resolutions", w, "must be in (0, 10]");
+        }
+        if !(s.is_finite() && s > 0.0 && s <= w) {
+            return bad(
+                "box_step_resolutions",
+                s,
+                "must be positive and at most the half width",
+            );
+        }
+        Ok(())
+    }
+}
+
+/// A two-period solution with the seed pair it came from.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Candidate {
+    pub fit: Fit,
+    /// The base-frequency pair whose box scan led here, c/d.
+    pub seed_cpd: [f64; 2],
+}
+
+/// What [`analyze`] found.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Analysis {
+    /// The seed periodogram (generalised Lomb-Scargle, standard normalisation).
+    pub periodogram: Periodogram,
+    pub peaks: Vec<Peak>,
+    /// Base-frequency candidates, c/d.
+    pub bases_cpd: Vec<f64>,
+    /// The best single-period fit (order chosen by BIC), at the rotation period: when the best fit
+    /// is single-peaked with an amplitude above
+    /// [`MONOMODAL_MAX_AMPLITUDE_MAG`](crate::tolerances::MONOMODAL_MAX_AMPLITUDE_MAG), this is
+    /// the fit at half its frequency (double-peaked), and the single-peaked fit is kept in
+    /// `single_monomodal`.
+    pub single: Fit,
+    pub single_monomodal: Option<Fit>,
+    /// Lowest base frequency searched, c/d.
+    pub fmin_cpd: f64,
+    /// The single-period solutions from every base candidate at the scan order, best first.
+    pub single_candidates: Vec<Fit>,
+    /// The best two-period fit (order chosen by BIC), if any could be fitted.
+    pub two: Option<Fit>,
+    /// Distinct two-period solutions at `order`, best (lowest BIC) first.
+    pub candidates: Vec<Candidate>,
+    /// `BIC(single) - BIC(two)`.
+    pub delta_bic: Option<f64>,
+    /// `delta_bic > FIT_BIC_STRONG_EVIDENCE`.
+    pub single_period_rejected: bool,
+    /// Pairs of base candidates whose boxes were scanned.
+    pub pairs_scanned: usize,
+}
+
+/// Order of the single-period scans.
+const SINGLE_SCAN_ORDER: usize = 4;
+/// Step of the single-period scans, in `1/T`.
+const SINGLE_SCAN_STEP: f64 = 0.05;
+/// Single-period solutions refitted at every order.
+const SINGLE_REFIT: usize = 3;
+/// Base candidates closer than this (in `1/T`) are one.
+const SAME_BASE_RESOLUTIONS: f64 = 0.25;
+/// Two solutions whose frequencies all agree within this (in `1/T`) are one candidate.
+const SAME_SOLUTION_RESOLUTIONS: f64 = 0.2;
+
+/// Search the best one- and two-period fits of `data`.
+pub fn analyze(
+    data: &FitData,
+    opts: &SearchOptions,
+    progress: &dyn Progress,
+) -> Result<Analysis, FitError> {
+    opts.validate()?;
+    let span = data.span_days();
+    let res = 1.0 / span;
+    // With free zero points, a period much longer than a block is constrained only by the
+    // blocks' slopes, which extinction trends mimic. By default a base must complete a third of a
+    // cycle (and show a turning point) within the longest block: f >= 1/(3 longest block).
+    let longest = data.longest_fitted_block_days();
+    let fmin_default = if longest > 0.0 {
+        (0.5 * res).max(1.0 / (3.0 * longest))
+    } else {
+        0.5 * res
+    };
+    let fmin_base = opts.fmin_cpd.unwrap_or(fmin_default);
+
+    // 1. Seeds.
+    let series = TimeSeries::new(
+        data.centered_t().to_vec(),
+        data.centered_mag().to_vec(),
+        data.has_errors()
+            .then(|| data.weights().iter().map(|w| 1.0 / w.sqrt()).collect()),
+    )
+    .map_err(crate::spectra::SpectraError::from)?;
+    let grid = FreqGrid::from_range(res.min(opts.fmax_cpd * 0.5), opts.fmax_cpd, res / 10.0)?;
+    let periodogram = lomb_scargle(&series, &grid, &LombScargleOptions::default())?;
+    let mut peak_opts = PeakOptions::for_span(span);
+    peak_opts.min_snr = 1.0;
+    peak_opts.max_peaks = opts.seed_peaks.max(1);
+    peak_opts.noise_window_cpd = peak_opts.noise_window_cpd.max(8.0 * res);
+    let peaks = if opts.seed_peaks > 0 {
+        find_peaks(&periodogram.grid, &periodogram.power, None, &peak_opts)?
+    } else {
+        Vec::new()
+    };
+    let mut bases: Vec<f64> = Vec::new();
+    let mut push = |f: f64| {
+        if f >= fmin_base
+            && !bases
+                .iter()
+                .any(|b| (b - f).abs() < SAME_BASE_RESOLUTIONS * res)
+        {
+            bases.push(f);
+        }
+    };
+    for p in peaks.iter().take(opts.seed_peaks) {
+        push(p.freq_cpd);
+        push(0.5 * p.freq_cpd);
+    }
+    for &f in &opts.extra_seeds_cpd {
+        push(f);
+    }
+    if bases.is_empty() {
+        return Err(FitError::NoSolution {
+            what: "period",
+            reason: "the periodogram has no peak above the lowest base frequency".into(),
+        });
+    }
+
+    // 2. One period.
+    let single_layout = Layout {
+        n_offsets: data.n_offsets(),
+        terms: terms(SINGLE_SCAN_ORDER.min(opts.single_max_order), false),
+    };
+    let mut single_candidates: Vec<Fit> = bases
+        .par_iter()
+        .filter_map(|&f0| {
+            let steps = (opts.box_half_width_resolutions / SINGLE_SCAN_STEP).round() as i64;
+            let best = (-steps..=steps)
+                .map(|i| f0 + i as f64 * SINGLE_SCAN_STEP * res)
+                .filter(|&f| f >= fmin_base)
+                .filter_map(|f| model::chi2_at(data, &single_layout, &[f]).map(|c| (c, f)))
+                .min_by(|a, b| a.0.total_cmp(&b.0))?;
+            fit(data, &[best.1], single_layout.terms.len(), true)
+                .ok()
+                .filter(|fit| fit.freqs_cpd[0] >= fmin_base)
+        })
+        .collect();
+    single_candidates.sort_by(|a, b| a.bic.total_cmp(&b.bic));
+    dedupe(&mut single_candidates, res);
+    let single = single_candidates
+        .iter()
+        .take(SINGLE_REFIT)
+        .flat_map(|c| {
+            (1..=opts.single_max_order)
+                .filter_map(|order| fit(data, &c.freqs_cpd, order, true).ok())
+                .collect::<Vec<_>>()
+        })
+        .filter(|f| f.freqs_cpd[0] >= fmin_base)
+        .min_by(|a, b| a.bic.total_cmp(&b.bic))
+        .ok_or_else(|| FitError::NoSolution {
+            what: "single-period series",
+            reason: "every seed failed (too few points for the order?)".into(),
+        })?;
+    // A large-amplitude single-peaked fit is half of a double-peaked rotation lightcurve.
+    let (maxima, amplitude) = single.maxima_per_cycle();
+    let (single, single_monomodal) = if maxima == 1 && amplitude > MONOMODAL_MAX_AMPLITUDE_MAG {
+        let doubled = (1..=opts.single_max_order.max(2 * single.order))
+            .filter_map(|order| fit(data, &[0.5 * single.freqs_cpd[0]], order, true).ok())
+            .min_by(|a, b| a.bic.total_cmp(&b.bic));
+        match doubled {
+            Some(d) => (d, Some(single)),
+            None => (single, None),
+        }
+    } else {
+        (single, None)
+    };
+
+    // 3. Two periods.
+    let min_comb = FIT_MIN_COMBINATION_RESOLUTIONS * res;
+    let mut pairs = Vec::new();
+    for (i, &a) in bases.iter().enumerate() {
+        for &b in &bases[i + 1..] {
+            let (lo, hi) = if a < b { (a, b) } else { (b, a) };
+            if min_combination_cpd(lo, hi, opts.search_order) >= min_comb {
+                pairs.push([lo, hi]);
+            }
+        }
+    }
+    progress.start(pairs.len() as u64);
+    let scan_layout = Layout {
+        n_offsets: data.n_offsets(),
+        terms: terms(opts.search_order, true),
+    };
+    let steps = (opts.box_half_width_resolutions / opts.box_step_resolutions).round() as i64;
+    let mut candidates: Vec<Candidate> = pairs
+        .par_iter()
+        .filter_map(|&[a, b]| {
+            let mut best: Option<(f64, [f64; 2])> = None;
+            for i in -steps..=steps {
+                let f1 = a + i as f64 * opts.box_step_resolutions * res;
+                for k in -steps..=steps {
+                    let f2 = b + k as f64 * opts.box_step_resolutions * res;
+                    if f1 < fmin_base
+                        || f2 < fmin_base
+                        || min_combination_cpd(f1, f2, opts.search_order) < min_comb
+                    {
+                        continue;
+                    }
+                    if let Some(c) = model::chi2_at(data, &scan_layout, &[f1, f2])
+                        && best.is_none_or(|(bc, _)| c < bc)
+                    {
+                        best = Some((c, [f1, f2]));
+                    }
+                }
+            }
+            let out = best.and_then(|(_, f)| {
+                let fit = fit(data, &f, opts.order, true).ok()?;
+                let (f1, f2) = (fit.freqs_cpd[0], fit.freqs_cpd[1]);
+                let ok = f1 >= fmin_base
+                    && f2 >= fmin_base
+                    && min_combination_cpd(f1, f2, opts.order) >= min_comb;
+                ok.then_some(Candidate {
+                    fit: normalise_pair(fit),
+                    seed_cpd: [a, b],
+                })
+            });
+            progress.advance(1);
+            out
+        })
+        .collect();
+    candidates.sort_by(|a, b| a.fit.bic.total_cmp(&b.fit.bic));
+    let mut kept: Vec<Candidate> = Vec::new();
+    for c in candidates {
+        let same = kept.iter().any(|k| {
+            (k.fit.freqs_cpd[0] - c.fit.freqs_cpd[0]).abs() < SAME_SOLUTION_RESOLUTIONS * res
+                && (k.fit.freqs_cpd[1] - c.fit.freqs_cpd[1]).abs() < SAME_SOLUTION_RESOLUTIONS * res
+        });
+        if !same {
+            kept.push(c);
+        }
+        if kept.len() == opts.max_candidates {
+            break;
+        }
+    }
+    let two = kept.first().and_then(|best| {
+        (2..=opts.order)
+            .filter_map(|order| fit(data, &best.fit.freqs_cpd, order, true).ok())
+            .filter(|f| min_combination_cpd(f.freqs_cpd[0], f.freqs_cpd[1], f.order) >= min_comb)
+            .map(normalise_pair)
+            .min_by(|a, b| a.bic.total_cmp(&b.bic))
+    });
+    let delta_bic = two.as_ref().map(|t| single.bic - t.bic);
+    Ok(Analysis {
+        periodogram,
+        peaks,
+        bases_cpd: bases,
+        single,
+        single_monomodal,
+        fmin_cpd: fmin_base,
+        single_candidates,
+        two,
+        candidates: kept,
+        single_period_rejected: delta_bic.is_some_and(|d| d > FIT_BIC_STRONG_EVIDENCE),
+        delta_bic,
+        pairs_scanned: pairs.len(),
+    })
+}
+
+/// Order a two-period fit so that `f1 < f2`, swapping `j` and `k` of every term.
+fn normalise_pair(mut fit: Fit) -> Fit {
+    if fit.freqs_cpd.len() == 2 && fit.freqs_cpd[0] > fit.freqs_cpd[1] {
+        fit.freqs_cpd.swap(0, 1);
+        fit.sigma_freqs_cpd.swap(0, 1);
+        for t in &mut fit.terms {
+            let (j, k) = (t.term.k, t.term.j);
+            // Keep the stored sign convention: j >= 0, and k > 0 when j = 0.
+            if j < 0 || (j == 0 && k < 0) {
+                // cos(-x) = cos x, S sin(x) = (-S) sin(-x).
+                t.term = super::Term { j: -j, k: -k };
+                t.freq_cpd = -t.freq_cpd;
+                t.sin_mag = -t.sin_mag;
+            } else {
+                t.term = super::Term { j, k };
+            }
+        }
+    }
+    fit
+}
+
+/// Drop single-period solutions within `SAME_SOLUTION_RESOLUTIONS / T` of a better one.
+fn dedupe(fits: &mut Vec<Fit>, res: f64) {
+    let mut kept: Vec<Fit> = Vec::new();
+    for f in fits.drain(..) {
+        if !kept
+            .iter()
+            .any(|k| (k.freqs_cpd[0] - f.freqs_cpd[0]).abs() < SAME_SOLUTION_RESOLUTIONS * res)
+        {
+            kept.push(f);
+        }
+    }
+    *fits = kept;
+}
