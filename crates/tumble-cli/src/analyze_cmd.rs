@@ -86,6 +86,16 @@ pub struct AnalyzeArgs {
     /// A nominal shape (semi-axes, km, any order) at which admissible readings are solved.
     #[arg(long, value_delimiter = ',')]
     pub semi_axes_km: Option<Vec<f64>>,
+    /// A published single period to compare with, hours (reported in summary.json and the report).
+    #[arg(long)]
+    pub published_period_hours: Option<f64>,
+    /// A published pair of base frequencies to compare with, cycles/hour: F1,F2.
+    #[arg(long, value_delimiter = ',')]
+    pub published_per_hour: Option<Vec<f64>>,
+    /// CSV: a column naming each row's block (night, telescope, source); each block gets its own
+    /// zero point unless `--zero-point fixed`.
+    #[arg(long)]
+    pub block_col: Option<String>,
     #[command(flatten)]
     pub columns: CsvColumns,
 }
@@ -160,18 +170,86 @@ fn load(args: &AnalyzeArgs) -> Result<Loaded> {
         if read.was_unsorted {
             notes.push("the file is not in time order; sorted".into());
         }
-        let s = read.series;
+        let s = &read.series;
+        let (block, names) = match &args.block_col {
+            Some(name) => csv_blocks(&args.input, &read, name)?,
+            None => (vec![0; s.len()], vec![String::from("all")]),
+        };
+        let fit = args.block_col.is_some() && args.zero_point != ZeroPointArg::Fixed;
+        let counts: Vec<usize> = (0..names.len())
+            .map(|g| block.iter().filter(|&&b| b == g).count())
+            .collect();
         Ok(Loaded {
             t_days: s.t_days().to_vec(),
             mag: s.mag().to_vec(),
             err: s.mag_err().map(<[f64]>::to_vec),
-            block: vec![0; s.len()],
-            fit_offset: vec![false],
+            block,
+            fit_offset: vec![fit; names.len()],
             time_scale: read.time_format.to_string(),
             notes,
-            blocks_json: json!([{"index": 0, "n_points": s.len(), "fit_offset": false}]),
+            blocks_json: json!(
+                names
+                    .iter()
+                    .enumerate()
+                    .map(|(i, n)| json!({"index": i, "name": n, "n_points": counts[i], "fit_offset": fit}))
+                    .collect::<Vec<_>>()
+            ),
         })
     }
+}
+
+/// The block of each (time-sorted) point of a CSV from its `name` column: blocks numbered in
+/// order of first appearance in the file.
+fn csv_blocks(
+    path: &Path,
+    read: &crate::csvio::ReadSeries,
+    name: &str,
+) -> Result<(Vec<usize>, Vec<String>)> {
+    let norm = |s: &str| s.trim().to_ascii_lowercase();
+    let col = read
+        .headers
+        .iter()
+        .position(|h| norm(h) == norm(name))
+        .ok_or_else(|| {
+            anyhow::anyhow!(
+                "{}:{}: no column named {name:?} for --block-col (columns: {})",
+                path.display(),
+                read.header_line,
+                read.headers.join(", ")
+            )
+        })?;
+    let text =
+        fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
+    let lines: Vec<&str> = text.lines().collect();
+    let mut names: Vec<String> = Vec::new();
+    let mut by_input = Vec::with_capacity(read.kept_lines.len());
+    for &lineno in &read.kept_lines {
+        let fields = crate::csvio::split_csv_line(lines.get(lineno - 1).copied().unwrap_or(""));
+        let label = fields.get(col).cloned().unwrap_or_default();
+        if label.is_empty() {
+            bail!(
+                "{}:{lineno}: column {:?} (block) is empty",
+                path.display(),
+                read.headers[col]
+            );
+        }
+        let g = match names.iter().position(|n| *n == label) {
+            Some(g) => g,
+            None => {
+                names.push(label);
+                names.len() - 1
+            }
+        };
+        by_input.push(g);
+    }
+    let block = read
+        .series
+        .input_order()
+        .iter()
+        .map(|&i| by_input[i])
+        .collect();
+    Ok((block, names))
 }
 
 fn per_hour(f_cpd: f64) -> f64 {
@@ -315,6 +393,16 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
     {
         bail!("--semi-axes-km takes three numbers A,B,C, got {v:?}");
     }
+    if let Some(v) = &args.published_per_hour
+        && (v.len() != 2 || v.iter().any(|f| !(f.is_finite() && *f > 0.0)))
+    {
+        bail!("--published-per-hour takes two positive frequencies F1,F2, got {v:?}");
+    }
+    if let Some(p) = args.published_period_hours
+        && !(p.is_finite() && p > 0.0)
+    {
+        bail!("--published-period-hours must be positive, got {p}");
+    }
     let loaded = load(args)?;
     let fit_data = FitData::new(&loaded.t_days, &loaded.mag, loaded.err.as_deref())?
         .with_groups(&loaded.block, &loaded.fit_offset)?;
@@ -374,9 +462,7 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
     )?;
 
     let out = |name: &str| args.out.join(name);
-    write_outputs(
-        args, &loaded, &fit_data, &analysis, &readings, &cl, &peaks, t0, &out,
-    )?;
+    write_outputs(&loaded, &fit_data, &analysis, &readings, &cl, t0, &out)?;
 
     let best_two_bic = analysis.candidates.first().map_or(f64::NAN, |c| c.fit.bic);
     let single_best_bic = analysis.single.bic;
@@ -416,8 +502,35 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
         summary["two"] = fit_json(two, two.bic);
         summary["two_terms"] = terms_json(two);
     }
+    // Readings of every candidate the data do not distinguish from the best.
+    let mut competing = Vec::new();
+    for (i, c) in analysis.candidates.iter().enumerate() {
+        if c.fit.bic - best_two_bic >= tumble::tolerances::FIT_BIC_STRONG_EVIDENCE {
+            break;
+        }
+        let r = readings_of_lattice(&c.fit, analysis.fmin_cpd, axis_ratios, nominal)?;
+        competing.push(json!({
+            "rank": i + 1,
+            "f1_per_hour": per_hour(c.fit.freqs_cpd[0]),
+            "f2_per_hour": per_hour(c.fit.freqs_cpd[1]),
+            "delta_bic": c.fit.bic - best_two_bic,
+            "admissible_readings": r.iter().filter(|r| r.reading.admissible).map(|r| {
+                json!({"basis": r.basis, "description": r.reading.description,
+                       "forbidden_terms": r.reading.forbidden_terms.len(),
+                       "admissible_fraction": r.reading.admissible_fraction})
+            }).collect::<Vec<_>>(),
+        }));
+    }
+    summary["competing_candidates_readings"] = json!(competing);
+    if let Some(published) = published_comparison(args, &fit_data, &analysis)? {
+        summary["published"] = published;
+    }
     let text = serde_json::to_string_pretty(&summary)?;
     write_atomic(&out("summary.json"), text.as_bytes())?;
+    let html = report_html(
+        args, &loaded, &fit_data, &analysis, &readings, &peaks, &summary,
+    );
+    write_atomic(&out("report.html"), html.as_bytes())?;
     if args.json {
         outln!("{text}");
     } else {
@@ -428,6 +541,68 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
         );
     }
     Ok(())
+}
+
+/// How close the analysis comes to published values, and how the model rates them: the fit held
+/// at the published frequencies (same order as the best fit) and its BIC against the best.
+fn published_comparison(args: &AnalyzeArgs, data: &FitData, a: &Analysis) -> Result<Option<Value>> {
+    let mut out = serde_json::Map::new();
+    if let Some(p_h) = args.published_period_hours {
+        let s = &a.single;
+        let p = 24.0 * s.period_days(0);
+        let sp = 24.0 * s.sigma_freqs_cpd[0] / (s.freqs_cpd[0] * s.freqs_cpd[0]);
+        let held = tumble::fitting::fit(data, &[24.0 / p_h], s.order, false)?;
+        out.insert(
+            "single".into(),
+            json!({
+                "published_period_hours": p_h,
+                "fitted_period_hours": p,
+                "difference_hours": p - p_h,
+                "difference_percent": 100.0 * (p / p_h - 1.0),
+                "difference_sigmas": (p - p_h) / sp,
+                "bic_at_published_minus_best": held.bic - s.bic,
+            }),
+        );
+    }
+    if let Some(v) = &args.published_per_hour {
+        let (g1, g2) = (v[0].min(v[1]), v[0].max(v[1]));
+        let nearest = a
+            .candidates
+            .iter()
+            .enumerate()
+            .map(|(i, c)| {
+                let d1 = per_hour(c.fit.freqs_cpd[0]) - g1;
+                let d2 = per_hour(c.fit.freqs_cpd[1]) - g2;
+                (i, c, d1, d2)
+            })
+            .min_by(|x, y| {
+                x.2.abs()
+                    .max(x.3.abs())
+                    .total_cmp(&y.2.abs().max(y.3.abs()))
+            });
+        let best_bic = a.candidates.first().map_or(f64::NAN, |c| c.fit.bic);
+        let order = a.two.as_ref().map_or(args.order, |t| t.order);
+        let held = tumble::fitting::fit(data, &[24.0 * g1, 24.0 * g2], order, false).ok();
+        let mut v = json!({
+            "published_f1_per_hour": g1,
+            "published_f2_per_hour": g2,
+            "bic_at_published_minus_best_two": held.map(|h| h.bic - a.two.as_ref().map_or(f64::NAN, |t| t.bic)),
+        });
+        if let Some((i, c, d1, d2)) = nearest {
+            v["nearest_candidate"] = json!({
+                "rank": i + 1,
+                "f1_per_hour": per_hour(c.fit.freqs_cpd[0]),
+                "f2_per_hour": per_hour(c.fit.freqs_cpd[1]),
+                "f1_minus_published_per_hour": d1,
+                "f2_minus_published_per_hour": d2,
+                "f1_difference_sigmas": d1 / per_hour(c.fit.sigma_freqs_cpd[0]),
+                "f2_difference_sigmas": d2 / per_hour(c.fit.sigma_freqs_cpd[1]),
+                "delta_bic": c.fit.bic - best_bic,
+            });
+        }
+        out.insert("pair".into(), v);
+    }
+    Ok((!out.is_empty()).then_some(Value::Object(out)))
 }
 
 fn print_summary(a: &Analysis, readings: &[BasisReading]) {
@@ -475,15 +650,12 @@ fn escape(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
-#[allow(clippy::too_many_arguments)]
 fn write_outputs(
-    args: &AnalyzeArgs,
     loaded: &Loaded,
     data: &FitData,
     a: &Analysis,
     readings: &[BasisReading],
     cl: &tumble::spectra::CleanResult,
-    peaks: &[tumble::spectra::Peak],
     t0: f64,
     out: &dyn Fn(&str) -> PathBuf,
 ) -> Result<()> {
@@ -691,8 +863,6 @@ fn write_outputs(
             invert_y: true,
         }],
     )?;
-    let html = report_html(args, loaded, data, a, readings, peaks);
-    write_atomic(&out("report.html"), html.as_bytes())?;
     Ok(())
 }
 
@@ -744,6 +914,7 @@ fn report_html(
     a: &Analysis,
     readings: &[BasisReading],
     peaks: &[tumble::spectra::Peak],
+    summary: &Value,
 ) -> String {
     let mut h = String::new();
     let _ = write!(
@@ -834,6 +1005,81 @@ fn report_html(
         );
     }
     h.push_str("</table><p>Candidates within &Delta;BIC &lt; 10 of the best are not distinguished by these data.</p>");
+    if let Some(p) = summary.get("published") {
+        h.push_str("<h2>Published values</h2><ul>");
+        if let Some(s) = p.get("single") {
+            let _ = write!(
+                h,
+                "<li>Single period: fitted {:.5} h, published {} h: {:+.5} h ({:+.3}%, {:+.1} standard errors). \
+                 The fit held at the published period has a BIC {:+.1} from the best.</li>",
+                s["fitted_period_hours"].as_f64().unwrap_or(f64::NAN),
+                s["published_period_hours"],
+                s["difference_hours"].as_f64().unwrap_or(f64::NAN),
+                s["difference_percent"].as_f64().unwrap_or(f64::NAN),
+                s["difference_sigmas"].as_f64().unwrap_or(f64::NAN),
+                s["bic_at_published_minus_best"]
+                    .as_f64()
+                    .unwrap_or(f64::NAN)
+            );
+        }
+        if let Some(q) = p.get("pair") {
+            let n = &q["nearest_candidate"];
+            let _ = write!(
+                h,
+                "<li>Pair: published ({}, {})/h; nearest candidate rank {} at ({:.5}, {:.5})/h, off by ({:+.5}, {:+.5})/h, &Delta;BIC {:.1} from the best. \
+                 The fit held at the published pair has a BIC {:+.1} from the best two-period fit.</li>",
+                q["published_f1_per_hour"],
+                q["published_f2_per_hour"],
+                n["rank"],
+                n["f1_per_hour"].as_f64().unwrap_or(f64::NAN),
+                n["f2_per_hour"].as_f64().unwrap_or(f64::NAN),
+                n["f1_minus_published_per_hour"]
+                    .as_f64()
+                    .unwrap_or(f64::NAN),
+                n["f2_minus_published_per_hour"]
+                    .as_f64()
+                    .unwrap_or(f64::NAN),
+                n["delta_bic"].as_f64().unwrap_or(f64::NAN),
+                q["bic_at_published_minus_best_two"]
+                    .as_f64()
+                    .unwrap_or(f64::NAN)
+            );
+        }
+        h.push_str("</ul>");
+    }
+    if let Some(list) = summary["competing_candidates_readings"].as_array()
+        && list.len() > 1
+    {
+        h.push_str(
+            "<h2>Admissible readings of every competing candidate (&Delta;BIC &lt; 10)</h2><ul>",
+        );
+        for c in list {
+            let rs = c["admissible_readings"].as_array().map_or(0, Vec::len);
+            let _ = write!(
+                h,
+                "<li>rank {} ({:.5}, {:.5})/h, &Delta;BIC {:.1}: {} admissible readings",
+                c["rank"],
+                c["f1_per_hour"].as_f64().unwrap_or(f64::NAN),
+                c["f2_per_hour"].as_f64().unwrap_or(f64::NAN),
+                c["delta_bic"].as_f64().unwrap_or(f64::NAN),
+                rs
+            );
+            if let Some(rl) = c["admissible_readings"].as_array() {
+                h.push_str("<ul>");
+                for r in rl.iter().filter(|r| r["forbidden_terms"] == 0).take(6) {
+                    let _ = write!(
+                        h,
+                        "<li>[{}] {}</li>",
+                        escape(r["basis"].as_str().unwrap_or("")),
+                        escape(r["description"].as_str().unwrap_or(""))
+                    );
+                }
+                h.push_str("</ul>");
+            }
+            h.push_str("</li>");
+        }
+        h.push_str("</ul><p>Only readings with no ellipsoid-forbidden term are listed here; interpretations.json has them all for the best candidate.</p>");
+    }
     if !readings.is_empty() {
         h.push_str("<h2>Physical readings of (f1, f2)</h2><table><tr><th>reading</th><th>admissible</th><th>fraction of shapes</th><th>ellipsoid-forbidden terms</th><th>why not / solved state</th></tr>");
         for br in readings {

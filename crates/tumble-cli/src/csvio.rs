@@ -59,6 +59,13 @@ pub struct ReadSeries {
     pub time_col: String,
     pub skipped_rows: usize,
     pub was_unsorted: bool,
+    /// The 1-based line of each kept row, in input order (`series.input_order()` maps the sorted
+    /// points to it).
+    pub kept_lines: Vec<usize>,
+    /// The header's column names.
+    pub headers: Vec<String>,
+    /// The 1-based line of the header.
+    pub header_line: usize,
 }
 
 const TIME_NAMES: [&str; 8] = [
@@ -185,6 +192,7 @@ pub fn read_series(path: &Path, cols: &CsvColumns) -> Result<ReadSeries> {
     });
     let (mut t, mut m, mut e) = (Vec::new(), Vec::new(), Vec::new());
     let mut skipped_rows = 0;
+    let mut kept_lines = Vec::new();
     for (idx, line) in lines {
         let fields = split(line);
         let lineno = idx + 1;
@@ -237,6 +245,7 @@ pub fn read_series(path: &Path, cols: &CsvColumns) -> Result<ReadSeries> {
                 t.push(tv);
                 m.push(mv);
                 e.push(ev);
+                kept_lines.push(lineno);
             }
             (tv, mv, _) => {
                 if cols.skip_invalid {
@@ -282,6 +291,9 @@ pub fn read_series(path: &Path, cols: &CsvColumns) -> Result<ReadSeries> {
         time_col,
         skipped_rows,
         was_unsorted,
+        kept_lines,
+        headers,
+        header_line: header_line + 1,
     })
 }
 

@@ -231,3 +231,68 @@ fn bad_alcdef_names_the_line_and_writes_nothing() {
     assert!(err.contains("bad.txt:6"), "{err}");
     assert!(!out.join("report.html").exists());
 }
+
+/// A CSV whose nights have their own zero points (`--block-col`): the offsets are fitted and the
+/// period found; with `--zero-point fixed` the offsets stay in the data.
+#[test]
+fn csv_blocks_get_their_own_zero_points() {
+    let dir = tempfile::tempdir().unwrap();
+    let p_days: f64 = 0.3;
+    let offsets = [0.0, 0.4, -0.25];
+    let mut text = String::from("night,jd,mag,mag_err\n");
+    for (n, off) in offsets.iter().enumerate() {
+        for i in 0..60 {
+            let t = 2_451_000.5 + n as f64 + 0.25 * f64::from(i) / 60.0;
+            let ph = std::f64::consts::TAU * t / p_days;
+            let m = 15.0 + off + 0.2 * (2.0 * ph).cos() + 0.05 * ph.sin();
+            text.push_str(&format!("n{n},{t:.6},{m:.6},0.01\n"));
+        }
+    }
+    let csv = dir.path().join("nights.csv");
+    fs::write(&csv, text).unwrap();
+    let j = analyze_json(
+        &csv,
+        &dir.path().join("a"),
+        &["--block-col", "night", "--published-period-hours", "7.2"],
+    );
+    assert_eq!(j["time_scale"], "JD");
+    let blocks = j["blocks"].as_array().unwrap();
+    assert_eq!(blocks.len(), 3);
+    assert!(blocks.iter().all(|b| b["fit_offset"] == true));
+    assert_eq!(j["single_period_rejected"], false);
+    let p = f(&j, "single_period_hours");
+    // Noise-free data rounded to 1e-6 mag: the period to ~1e-6 relative.
+    assert!((p - 24.0 * p_days).abs() < 1e-4, "{p} h");
+    let pub_single = &j["published"]["single"];
+    assert!(f(pub_single, "difference_hours").abs() < 1e-4);
+    // Held at the zero points as given, the offsets of 0.4 and -0.25 mag spoil the fit (a long
+    // "period" absorbs part of them).
+    let fixed = analyze_json(
+        &csv,
+        &dir.path().join("b"),
+        &["--block-col", "night", "--zero-point", "fixed"],
+    );
+    let fixed_blocks = fixed["blocks"].as_array().unwrap();
+    assert!(fixed_blocks.iter().all(|b| b["fit_offset"] == false));
+    let (rms_fit, rms_fixed) = (
+        f(&j["single"], "rms_residual_mag"),
+        f(&fixed["single"], "rms_residual_mag"),
+    );
+    assert!(rms_fit < 1e-5, "{rms_fit}");
+    assert!(rms_fixed > 100.0 * rms_fit, "{rms_fixed} vs {rms_fit}");
+    // A missing block column is named.
+    let o = tumble()
+        .arg("analyze")
+        .arg(&csv)
+        .args(["--out"])
+        .arg(dir.path().join("c"))
+        .args(["--block-col", "telescope"])
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("nights.csv:1") && err.contains("telescope"),
+        "{err}"
+    );
+}

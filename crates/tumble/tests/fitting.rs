@@ -104,11 +104,22 @@ fn reference_series(rng: &mut Pcg64Mcg, t0: f64) -> Series {
     }
 }
 
-/// Six nights (one skipped) of 6 h at 6-min cadence, 15% of the slots lost: ~290 points over
-/// ~7 days.
+/// Six nights (one skipped) of 6 h at 6-min cadence, 15% of the slots lost: ~300 points over
+/// ~6.2 days.
 fn reference_times(rng: &mut Pcg64Mcg) -> Vec<f64> {
     nights(rng, &[2.31, 3.30, 4.33, 6.29, 7.32, 8.30], 6.0, 6.0, 0.15)
 }
+
+/// A term's reported frequency against `j f1 + k f2` recomputed: two roundings on values
+/// <~ 30 c/d, ~1e-15 relative; a mislabelled (e.g. wrongly swapped) term is off by O(1).
+const TERM_FREQ_REL_TOL: f64 = 1e-12;
+/// BIC against its formula evaluated in the test from the same chi-square: the logarithms and
+/// products round a few times on values of order `N ln N ~ 1e3`, ~1e-15 relative; 1e-12 leaves
+/// a margin (a wrong parameter count is off by `ln N ~ 6`).
+const BIC_REL_TOL: f64 = 1e-12;
+/// Loose checks against the truth in noisy tests: 6 standard errors, exceeded by chance with
+/// probability 2e-9 per comparison.
+const SANITY_SIGMAS: f64 = 6.0;
 
 fn rel_diff(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
@@ -129,8 +140,9 @@ fn rel_diff(a: f64, b: f64) -> f64 {
 const LINEAR_REL_TOL: f64 = 1e-9;
 /// Condition bound of the fixed-frequency designs that `LINEAR_REL_TOL` is derived for.
 const MAX_COND: f64 = 1e4;
-/// Standard errors of the amplitudes: `(R^T R)^-1` of a QR against the SVD's pseudo-inverse,
-/// accurate to `~cond^2 eps ~ 2e-8` relative at `MAX_COND`; 1e-6 is well above that.
+/// Standard errors of the amplitudes: `(R^T R)^-1` from the test's QR against the library's
+/// inverse of the normal matrix `J^T W J`, each accurate to `~cond^2 eps ~ 2e-8` relative at
+/// `MAX_COND` (the normal matrix squares the condition number); 1e-6 is well above that.
 const SIGMA_REL_TOL: f64 = 1e-6;
 
 /// The independent weighted least-squares solve: design written out column by column,
@@ -149,19 +161,18 @@ fn reference_solve(
     t: &[f64],
     mag: &[f64],
     err: &[f64],
-    block: Option<&[usize]>,
-    n_blocks: usize,
+    blocks: Option<(&[usize], usize)>,
     freqs: &[f64; 2],
     tms: &[Term],
     origin: f64,
 ) -> Reference {
     let n = t.len();
-    let n_ind = if block.is_some() { n_blocks - 1 } else { 0 };
+    let n_ind = blocks.map_or(0, |(_, count)| count - 1);
     let p = 1 + n_ind + 2 * tms.len();
     let mut a = DMatrix::<f64>::zeros(n, p);
     for r in 0..n {
         a[(r, 0)] = 1.0;
-        if let Some(b) = block
+        if let Some((b, _)) = blocks
             && b[r] > 0
         {
             a[(r, b[r])] = 1.0;
@@ -229,7 +240,7 @@ fn linear_fit_matches_independent_weighted_qr() {
     let data = FitData::new(&t, &mag, Some(&err)).unwrap();
     let f = fit(&data, &[5.3, 1.7], 3, false).unwrap();
     // Origin 0 (the raw times), on purpose unlike the library's mid-span origin.
-    let r = reference_solve(&t, &mag, &err, None, 1, &[5.3, 1.7], &tms, 0.0);
+    let r = reference_solve(&t, &mag, &err, None, &[5.3, 1.7], &tms, 0.0);
     eprintln!(
         "linear fit: N = {}, cond = {:.3e}, chi2 {} vs {}",
         t.len(),
@@ -268,7 +279,7 @@ fn linear_fit_matches_independent_weighted_qr() {
             tf.amplitude_mag
         );
         let nu = f64::from(term.j) * 5.3 + f64::from(term.k) * 1.7;
-        assert!((tf.freq_cpd - nu).abs() < 1e-14 * nu.abs().max(1.0));
+        assert!((tf.freq_cpd - nu).abs() < TERM_FREQ_REL_TOL * nu.abs().max(1.0));
         // The amplitude's standard error is invariant under the rotation of (C, S) that a change of
         // origin makes, so it is compared too.
         let (ci, si) = (1 + 2 * i, 2 + 2 * i);
@@ -280,7 +291,10 @@ fn linear_fit_matches_independent_weighted_qr() {
         );
         assert!((tf.snr - amp / sa).abs() < SIGMA_REL_TOL * amp / sa);
         // The true amplitude (0.01..0.1 mag) against a sigma of ~1e-3: a loose sanity bound.
-        assert!((amp - truth.amplitude(*term)).abs() < 6.0 * sa, "{term:?}");
+        assert!(
+            (amp - truth.amplitude(*term)).abs() < SANITY_SIGMAS * sa,
+            "{term:?}"
+        );
     }
     // Model values at the data times are origin-independent.
     for (n, &tn) in t.iter().enumerate() {
@@ -328,7 +342,7 @@ fn linear_fit_with_block_zero_points_matches_independent_qr() {
         .unwrap();
     assert_eq!(data.n_offsets(), 2);
     let f = fit(&data, &[5.3, 1.7], 3, false).unwrap();
-    let r = reference_solve(&t, &mag, &err, Some(&block), 3, &[5.3, 1.7], &tms, 1.0);
+    let r = reference_solve(&t, &mag, &err, Some((&block, 3)), &[5.3, 1.7], &tms, 1.0);
     eprintln!("linear fit with blocks: cond = {:.3e}", r.cond);
     assert!(r.cond < MAX_COND, "cond {:.3e}", r.cond);
     assert_eq!(f.n_parameters, 1 + 2 + 2 * tms.len());
@@ -337,14 +351,17 @@ fn linear_fit_with_block_zero_points_matches_independent_qr() {
     // Offsets: the indicator coefficients (block 0 the reference, offset 0).
     assert_eq!(f.offsets.len(), 3);
     assert_eq!(f.offset_mag(0), 0.0);
-    for g in 1..3 {
+    for (g, &zg) in z.iter().enumerate().skip(1) {
         let o = f.offsets.iter().find(|o| o.block == g).unwrap();
         assert!(o.fitted);
         assert!((o.offset_mag - r.x[g]).abs() < LINEAR_REL_TOL, "block {g}");
         let want_sigma = r.cov[(g, g)].sqrt();
         assert!(rel_diff(o.sigma_mag.unwrap(), want_sigma) < SIGMA_REL_TOL);
         // The true offsets within 6 sigma (sanity).
-        assert!((o.offset_mag - z[g]).abs() < 6.0 * want_sigma, "block {g}");
+        assert!(
+            (o.offset_mag - zg).abs() < SANITY_SIGMAS * want_sigma,
+            "block {g}"
+        );
     }
     for (i, term) in tms.iter().enumerate() {
         let tf = f.terms.iter().find(|tf| tf.term == *term).unwrap();
@@ -399,7 +416,7 @@ fn noise_free_two_period_series_is_recovered_from_an_offset_start() {
     assert!(f.iterations > 0 && f.iterations < FIT_LM_MAX_ITERATIONS);
     assert!(rel_diff(f.freqs_cpd[0], 5.3) < RECOVERY_FREQ_REL_TOL);
     assert!(rel_diff(f.freqs_cpd[1], 1.7) < RECOVERY_FREQ_REL_TOL);
-    assert!(f.sigma_freqs_cpd.iter().all(|&s| s >= 0.0 && s < 1e-9));
+    assert!(f.sigma_freqs_cpd.iter().all(|s| (0.0..1e-9).contains(s)));
     assert_eq!(f.n_parameters, 1 + 24 + 2);
     for &(term, _, _) in &truth.coef {
         let tf = f
@@ -499,9 +516,9 @@ fn frequency_errors_are_honest_over_noise_realisations() {
         let data = FitData::new(&t, &mag, Some(&err)).unwrap();
         let f = fit(&data, &truth.freqs, 3, true).unwrap();
         assert_eq!(f.n_parameters, p);
-        for q in 0..2 {
+        for (q, pull) in pulls.iter_mut().enumerate() {
             assert!(f.sigma_freqs_cpd[q] > 0.0);
-            pulls[q].push((f.freqs_cpd[q] - truth.freqs[q]) / f.sigma_freqs_cpd[q]);
+            pull.push((f.freqs_cpd[q] - truth.freqs[q]) / f.sigma_freqs_cpd[q]);
         }
         let tf = f.terms.iter().find(|tf| tf.term == strongest).unwrap();
         amp_pulls.push((tf.amplitude_mag - truth.amplitude(strongest)) / tf.sigma_amplitude_mag);
@@ -566,7 +583,7 @@ fn block_zero_points_are_recovered_relative_to_the_reference_block() {
     let res = 1.0 / base.span_days();
     let start = [5.3 - 0.05 * res, 1.7 + 0.05 * res];
 
-    // (fit_offset, reference block, expected sigma of the reference's offset)
+    // (fit_offset, the block whose zero point is the reference level)
     let cases: [([bool; 3], usize); 3] = [
         ([true, true, true], 0),
         ([false, true, true], 0),
@@ -600,7 +617,7 @@ fn block_zero_points_are_recovered_relative_to_the_reference_block() {
                     o.offset_mag,
                     z[g] - z[reference]
                 );
-                assert!((f.offset_mag(g) - o.offset_mag).abs() == 0.0);
+                assert_eq!(f.offset_mag(g), o.offset_mag);
                 match (fit_offset[g], g == reference) {
                     (false, _) => assert_eq!(o.sigma_mag, None, "{label}: fixed block {g}"),
                     (true, true) => assert_eq!(o.sigma_mag, Some(0.0), "{label}: reference {g}"),
@@ -674,7 +691,7 @@ fn check_bic_bookkeeping(a: &Analysis) {
     assert!(!s.is_two_period());
     let bs = bic_by_hand(s.chi2, s.n_points, s.order, false);
     assert!(
-        (s.bic - bs).abs() < 1e-9 * bs.abs().max(1.0),
+        (s.bic - bs).abs() < BIC_REL_TOL * bs.abs().max(1.0),
         "single bic {} vs {bs}",
         s.bic
     );
@@ -682,12 +699,13 @@ fn check_bic_bookkeeping(a: &Analysis) {
         assert!(two.is_two_period());
         let bt = bic_by_hand(two.chi2, two.n_points, two.order, true);
         assert!(
-            (two.bic - bt).abs() < 1e-9 * bt.abs().max(1.0),
+            (two.bic - bt).abs() < BIC_REL_TOL * bt.abs().max(1.0),
             "two bic {} vs {bt}",
             two.bic
         );
         let d = a.delta_bic.expect("delta with a two-period fit");
-        assert!((d - (bs - bt)).abs() < 1e-9 * bs.abs().max(bt.abs()));
+        assert_eq!(d, s.bic - two.bic);
+        assert!((d - (bs - bt)).abs() < BIC_REL_TOL * bs.abs().max(bt.abs()));
         assert_eq!(a.single_period_rejected, d > FIT_BIC_STRONG_EVIDENCE);
         assert!(two.freqs_cpd[0] < two.freqs_cpd[1], "normalised f1 < f2");
     } else {
@@ -704,7 +722,7 @@ fn check_bic_bookkeeping(a: &Analysis) {
         for tf in &f.terms {
             let nu = f64::from(tf.term.j) * f.freqs_cpd[0] + f64::from(tf.term.k) * f.freqs_cpd[1];
             assert!(
-                (tf.freq_cpd - nu).abs() < 1e-12 * nu.abs().max(1.0),
+                (tf.freq_cpd - nu).abs() < TERM_FREQ_REL_TOL * nu.abs().max(1.0),
                 "{:?}",
                 tf.term
             );
@@ -725,8 +743,12 @@ fn check_bic_bookkeeping(a: &Analysis) {
 /// noise 0.01 mag.
 #[test]
 fn analyze_principal_axis_double_peaked() {
+    principal_axis_case(501);
+}
+
+fn principal_axis_case(seed: u64) {
     let clock = Instant::now();
-    let mut rng = Pcg64Mcg::seed_from_u64(501);
+    let mut rng = Pcg64Mcg::seed_from_u64(seed);
     let t = consecutive_nights(&mut rng, 5, 6.0, 5.0);
     let f0 = 24.0 / 7.0;
     let truth = Series {
@@ -763,6 +785,8 @@ fn analyze_principal_axis_double_peaked() {
         a.bases_cpd
     );
     assert!(!a.single_period_rejected);
+    // The 3-sigma check is only meaningful if sigma is small: over 4.3 d the resolution is 0.23 c/d
+    // and a 0.3 mag signal at S/N ~ 30 per point locates its phase to well under 1e-3 of f.
     assert!(s.sigma_freqs_cpd[0] > 0.0 && s.sigma_freqs_cpd[0] < 1e-3 * f0);
     assert!(
         (s.freqs_cpd[0] - f0).abs() < FOUND_SIGMAS * s.sigma_freqs_cpd[0],
@@ -772,7 +796,10 @@ fn analyze_principal_axis_double_peaked() {
     // Double-peaked at 7 h: the monomodal rule has nothing to do.
     assert!(a.single_monomodal.is_none());
     assert_eq!(s.maxima_per_cycle().0, 2);
-    assert!((s.reduced_chi2 - 1.0).abs() < 0.3);
+    // The errors are quoted exactly and the truth is in the model (order 4): the reduced
+    // chi-square has sd sqrt(2/(N - p)); allow 4 of them.
+    let dof = (s.n_points - s.n_parameters) as f64;
+    assert!((s.reduced_chi2 - 1.0).abs() < 4.0 * (2.0 / dof).sqrt());
     check_bic_bookkeeping(&a);
 }
 
@@ -781,7 +808,11 @@ fn analyze_principal_axis_double_peaked() {
 /// back to 7 h and keep the half-period fit.
 #[test]
 fn analyze_symmetric_double_peaked_is_doubled_back() {
-    let mut rng = Pcg64Mcg::seed_from_u64(502);
+    symmetric_case(502);
+}
+
+fn symmetric_case(seed: u64) {
+    let mut rng = Pcg64Mcg::seed_from_u64(seed);
     let t = consecutive_nights(&mut rng, 5, 6.0, 5.0);
     let f0 = 24.0 / 7.0;
     let truth = Series {
@@ -826,8 +857,12 @@ fn analyze_symmetric_double_peaked_is_doubled_back() {
 /// span), 0.5 mag peak to peak in terms up to order 4, 10 nights of 8 h, noise 0.02 mag.
 #[test]
 fn analyze_two_period_tumbler() {
+    tumbler_case(503);
+}
+
+fn tumbler_case(seed: u64) {
     let clock = Instant::now();
-    let mut rng = Pcg64Mcg::seed_from_u64(503);
+    let mut rng = Pcg64Mcg::seed_from_u64(seed);
     let t = consecutive_nights(&mut rng, 10, 8.0, 10.0);
     let (f1, f2) = (0.126 * 24.0, 0.135 * 24.0);
     let truth = Series {
@@ -967,8 +1002,9 @@ fn maxima_per_cycle_counts_brightness_maxima() {
         );
         assert_eq!(want, if frac > 0.1 { 2 } else { 1 });
         let (count, amp) = maxima_of(&[(1, 0.1, 0.0), (2, 0.1 * b, 0.0)]);
+        let bound = ptp_sampling_bound(&[(1, 0.1, 0.0), (2, 0.1 * b, 0.0)]);
         assert!(
-            (amp - 0.1 * ptp).abs() < 1e-6,
+            (amp - 0.1 * ptp).abs() < bound,
             "b = {b}: {amp} vs {}",
             0.1 * ptp
         );
@@ -985,17 +1021,32 @@ fn maxima_per_cycle_counts_brightness_maxima() {
 // 7. Degeneracy measure and BIC
 // ---------------------------------------------------------------------------------------------
 
-/// Every `(a, b)` with `0 < |a| + |b| <= 2 order`, both signs.
+/// The design's column frequencies `|j f1 + k f2|` over `|j| + |k| <= order` (each pair of signs,
+/// which name the same sinusoid) and the constant's 0: the smallest gap between two distinct
+/// columns.
 fn min_combination_brute(f1: f64, f2: f64, order: usize) -> f64 {
-    let m = 2 * order as i32;
-    let mut best = f64::INFINITY;
-    for a in -m..=m {
-        for b in -m..=m {
-            let s = a.abs() + b.abs();
-            if s == 0 || s > m {
+    let m = order as i32;
+    let mut cols: Vec<((i32, i32), f64)> = vec![((0, 0), 0.0)];
+    for j in -m..=m {
+        for k in -m..=m {
+            if j.abs() + k.abs() > m || (j, k) == (0, 0) {
                 continue;
             }
-            best = best.min((f64::from(a) * f1 + f64::from(b) * f2).abs());
+            // (j, k) and (-j, -k) are one column.
+            let key = if j > 0 || (j == 0 && k > 0) {
+                (j, k)
+            } else {
+                (-j, -k)
+            };
+            if !cols.iter().any(|(c, _)| *c == key) {
+                cols.push((key, (f64::from(j) * f1 + f64::from(k) * f2).abs()));
+            }
+        }
+    }
+    let mut best = f64::INFINITY;
+    for (i, (_, a)) in cols.iter().enumerate() {
+        for (_, b) in &cols[i + 1..] {
+            best = best.min((a - b).abs());
         }
     }
     best
@@ -1008,25 +1059,30 @@ fn min_combination_matches_brute_force() {
         let f1 = rng.random_range(0.05..20.0);
         let f2 = rng.random_range(0.05..20.0);
         let order = rng.random_range(1..=6);
-        assert_eq!(
+        // The two routes round differently (sums of up to 2 order terms of size <= 20 order).
+        let (lib, brute) = (
             min_combination_cpd(f1, f2, order),
             min_combination_brute(f1, f2, order),
-            "{f1} {f2} {order}"
+        );
+        assert!(
+            (lib - brute).abs() <= 64.0 * EPS * (f1 + f2) * order as f64,
+            "{f1} {f2} {order}: {lib} vs {brute}"
         );
     }
-    // Exact resonances: 2 f1 - f2 = 0 needs |a| + |b| = 3 <= 2 order from order 2; 3 f1 - 2 f2
-    // needs 5, order 3.
+    // Exact resonances: 2 f1 = f2 puts (2, 0) on (0, 1) from order 2; 3 f1 = 2 f2 puts (3, 0) on
+    // (0, 2) from order 3.
     assert_eq!(min_combination_cpd(1.0, 2.0, 1), 1.0);
     assert_eq!(min_combination_cpd(1.0, 2.0, 2), 0.0);
     assert_eq!(min_combination_cpd(2.0, 3.0, 2), 1.0);
     assert_eq!(min_combination_cpd(2.0, 3.0, 3), 0.0);
     // The reference case of the fixed-frequency tests: |5.3 - 3 * 1.7| = 0.2 at order 3.
-    assert!((min_combination_cpd(5.3, 1.7, 3) - 0.2).abs() < 1e-12);
+    assert!((min_combination_cpd(5.3, 1.7, 3) - 0.2).abs() < TERM_FREQ_REL_TOL);
 }
 
 #[test]
 fn bic_matches_its_formula() {
-    // 10 ln(12.5/10) + 3 ln 10 and 7 ln(0.3/7) + 4 ln 7, evaluated in Python.
+    // 10 ln(12.5/10) + 3 ln 10 and 7 ln(0.3/7) + 4 ln 7, evaluated in Python; the two sides
+    // differ by a few roundings of terms up to ~20 in size (8 eps each, generously).
     assert!((bic(12.5, 10, 3) - 9.139190792124236).abs() < 8.0 * EPS * 10.0);
     assert!((bic(0.3, 7, 4) - -14.26554007744749).abs() < 8.0 * EPS * 20.0);
     // A reported fit: N ln(chi2/N) + p ln N with p = 1 + 2 order + 1 counted by hand.
@@ -1043,7 +1099,7 @@ fn bic_matches_its_formula() {
     assert_eq!(f.n_parameters, 6);
     let n = 40.0_f64;
     let want = n * (f.chi2 / n).ln() + 6.0 * n.ln();
-    assert!((f.bic - want).abs() < 1e-12 * want.abs().max(1.0));
+    assert!((f.bic - want).abs() < BIC_REL_TOL * want.abs().max(1.0));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1199,10 +1255,11 @@ fn bad_input_gives_typed_errors() {
             parameters: 7
         })
     ));
-    // Two periods, order 1: terms (0, 1) and (1, 0), 5 linear parameters, 7 with the frequencies.
-    assert!(fit(&data, &[1.3, 2.1], 1, false).is_ok());
+    // Two periods, order 1: terms (0, 1) and (1, 0), 5 linear parameters, 7 with the frequencies
+    // (1.3 and 3.6 c/d are 2.3 c/d apart, beyond half the resolution 1/(0.5 d)).
+    assert!(fit(&data, &[1.3, 3.6], 1, false).is_ok());
     assert!(matches!(
-        fit(&data, &[1.3, 2.1], 1, true),
+        fit(&data, &[1.3, 3.6], 1, true),
         Err(FitError::TooFewPoints {
             points: 6,
             parameters: 7
@@ -1260,5 +1317,43 @@ fn bad_input_gives_typed_errors() {
             ),
             "{o:?}"
         );
+    }
+}
+
+/// SUSPECTED LIBRARY BUG (left failing, ignored): `fit` at base frequencies that are degenerate
+/// over the span but not bit-identical returns `Ok` with meaningless numbers instead of
+/// `FitError::Singular`. Here `|f2 - f1| = 1e-9` c/d against a resolution `1/T` of 0.16 c/d
+/// (6e-9 resolutions; `analyze` rejects anything under `FIT_MIN_COMBINATION_RESOLUTIONS = 0.5`):
+/// the SVD's cut-off `smax N eps` keeps the ~1e-9 singular value, so the two terms get cancelling
+/// amplitudes of 6.5e4 mag; `try_inverse` of the near-singular `J^T J` succeeds, the
+/// delta-method variance from it comes out <= 0 (the inverse is not positive semi-definite to
+/// rounding), and `term_fits` clamps it (`var.max(0.0)`) to a standard error of exactly 0, so `snr = inf` and both 6.5e4-mag terms are flagged `significant`. Either the error
+/// `Singular` (e.g. `min_combination_cpd(f1, f2, order) < FIT_MIN_COMBINATION_RESOLUTIONS / T`
+/// checked in `fit` as in `analyze`, or a relative singular-value cut-off) or at least a
+/// non-zero / NaN standard error would be honest.
+#[test]
+fn near_degenerate_frequencies_are_reported_not_fitted() {
+    let mut rng = Pcg64Mcg::seed_from_u64(9);
+    let t = reference_times(&mut rng);
+    let mag: Vec<f64> = t
+        .iter()
+        .map(|&t| 0.1 * (TAU * 2.0 * t).cos() + 0.01 * normal(&mut rng))
+        .collect();
+    let data = FitData::new(&t, &mag, None).unwrap();
+    match fit(&data, &[2.0, 2.0 + 1e-9], 1, false) {
+        Err(FitError::Singular { .. }) => {}
+        Err(e) => panic!("unexpected error {e:?}"),
+        Ok(f) => {
+            for tf in &f.terms {
+                assert!(
+                    !(tf.sigma_amplitude_mag == 0.0 && tf.amplitude_mag > 0.0),
+                    "{:?}: amplitude {:.3e} mag with sigma 0 (snr {}, significant {})",
+                    tf.term,
+                    tf.amplitude_mag,
+                    tf.snr,
+                    tf.significant
+                );
+            }
+        }
     }
 }

@@ -51,6 +51,8 @@ mod search;
 
 use nalgebra::DMatrix;
 
+use crate::tolerances::FIT_MIN_COMBINATION_RESOLUTIONS;
+
 pub use model::{min_combination_cpd, terms};
 pub use search::{Analysis, Candidate, SearchOptions, analyze};
 
@@ -554,7 +556,25 @@ pub fn fit(data: &FitData, freqs_cpd: &[f64], order: usize, refine: bool) -> Res
         n_offsets: data.n_offsets(),
         terms: terms(order, freqs_cpd.len() == 2),
     };
+    // Near-degenerate bases make two columns one sinusoid over the span: the least-squares
+    // problem is then ill-posed however the solver copes, so refuse it before and after the
+    // refinement (which can walk towards a degeneracy).
+    let degenerate = |f: &[f64]| {
+        f.len() == 2
+            && min_combination_cpd(f[0], f[1], order)
+                < FIT_MIN_COMBINATION_RESOLUTIONS / data.span_days()
+    };
+    if degenerate(freqs_cpd) {
+        return Err(FitError::Singular {
+            what: "the two-period design (the base frequencies combine to less than half a resolution element)",
+        });
+    }
     let r = model::refine(data, &layout, freqs_cpd, refine)?;
+    if degenerate(&r.freqs_cpd) {
+        return Err(FitError::Singular {
+            what: "the refined two-period design (the refinement converged to a degenerate pair)",
+        });
+    }
     Ok(dress(data, &layout, r, order, refine))
 }
 

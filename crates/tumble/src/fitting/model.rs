@@ -330,11 +330,15 @@ pub(super) fn term_fits(
             } else {
                 0.5 * (cov[(col, col)] + cov[(col + 1, col + 1)])
             };
-            let sigma = var.max(0.0).sqrt();
+            // A negative variance means the covariance is numerically meaningless: say so (NaN)
+            // rather than claim an exact amplitude. Zero is an exact fit (chi-square 0).
+            let sigma = if var >= 0.0 { var.sqrt() } else { f64::NAN };
             let snr = if sigma > 0.0 {
                 amp / sigma
-            } else {
+            } else if sigma == 0.0 {
                 f64::INFINITY
+            } else {
+                f64::NAN
             };
             let freq = f64::from(term.j) * freqs_cpd[0]
                 + freqs_cpd.get(1).map_or(0.0, |f2| f64::from(term.k) * f2);
@@ -352,18 +356,21 @@ pub(super) fn term_fits(
         .collect()
 }
 
-/// The smallest `|a f1 + b f2|` over `0 < |a| + |b| <= 2 order`: below about half a resolution
-/// element two columns of the two-period design (or one column and the constant) are the same
-/// sinusoid over the data span and the fit is degenerate.
+/// The smallest frequency gap between two columns of the two-period design of order `order`
+/// (or between a column and the constant): `|(t - t') . (f1, f2)|` and `|(t + t') . (f1, f2)|`
+/// over distinct terms `t, t'` (a sinusoid at `-f` is the one at `f`). Below about half a
+/// resolution element two columns are the same sinusoid over the data span and the fit is
+/// degenerate.
 pub fn min_combination_cpd(f1_cpd: f64, f2_cpd: f64, order: usize) -> f64 {
-    let m = 2 * order as i32;
+    let ts = terms(order, true);
+    let freq = |j: i32, k: i32| (f64::from(j) * f1_cpd + f64::from(k) * f2_cpd).abs();
     let mut best = f64::INFINITY;
-    for a in 0..=m {
-        for b in -m..=m {
-            if a + b.abs() == 0 || a + b.abs() > m || (a == 0 && b < 0) {
-                continue;
-            }
-            best = best.min((f64::from(a) * f1_cpd + f64::from(b) * f2_cpd).abs());
+    for (i, a) in ts.iter().enumerate() {
+        best = best.min(freq(a.j, a.k));
+        for b in &ts[i + 1..] {
+            best = best
+                .min(freq(a.j - b.j, a.k - b.k))
+                .min(freq(a.j + b.j, a.k + b.k));
         }
     }
     best
