@@ -355,7 +355,28 @@ fn readings_of_lattice(
             continue;
         }
         let mapped: Vec<(i32, i32)> = terms.iter().map(|&(j, k)| map(j, k, a)).collect();
-        for reading in interpret(g1, g2, &mapped, &opts)? {
+        // The readings name the basis (g1, g2) as f1, f2: say what they are in the fitted terms.
+        let (n1, n2) = match label.split_once(", ") {
+            Some((a, b)) => (
+                if a == "f1" {
+                    a.to_string()
+                } else {
+                    format!("({a})")
+                },
+                if b == "f2" {
+                    b.to_string()
+                } else {
+                    format!("({b})")
+                },
+            ),
+            None => ("f1".to_string(), "f2".to_string()),
+        };
+        for mut reading in interpret(g1, g2, &mapped, &opts)? {
+            reading.description = reading
+                .description
+                .replace("/f1", "/\u{1}")
+                .replace("/f2", &format!("/{n2}"))
+                .replace("/\u{1}", &format!("/{n1}"));
             out.push(BasisReading {
                 basis: label.clone(),
                 g1_per_hour: per_hour(g1),

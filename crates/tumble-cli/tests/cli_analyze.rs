@@ -55,19 +55,20 @@ fn f(v: &Value, key: &str) -> f64 {
         .unwrap_or_else(|| panic!("{key} missing in {v}"))
 }
 
-/// Recovery of a known LAM state (Table-1-like, 6:5:3 ellipsoid, Lambert, 12 days at 10 min,
-/// 8-hour nights, 20% losses, 0.01 mag noise).
-#[test]
-fn simulated_tumbler_is_recovered_with_its_true_reading() {
+/// simulate + observe + analyze of a known state (12 days at 10 min, 8-hour nights, 20% losses,
+/// 0.01 mag noise, Lambert): the fitted bases are small combinations of the true frequencies
+/// within 3 standard errors, and an admissible reading gives the true P_phi_L and P_psi (in
+/// either convention: the state is the same).
+fn recover(mode: &str, semi_axes: [f64; 3], p_phi_l: f64, p_psi: f64, seed: u64) {
     let dir = tempfile::tempdir().unwrap();
-    let (p_phi_l, p_psi) = (0.171, 0.493);
+    let [a, b, c] = semi_axes;
     let scenario = format!(
         r#"
 [shape]
 kind = "ellipsoid"
-semi_axes_km = [6.0, 5.0, 3.0]
+semi_axes_km = [{a}, {b}, {c}]
 [spin]
-mode = "LAM"
+mode = "{mode}"
 p_phi_l_days = {p_phi_l}
 p_psi_l_days = {p_psi}
 [geometry]
@@ -100,7 +101,7 @@ step_minutes = 10.0
         .arg(&obs)
         .args([
             "--seed",
-            "7",
+            &seed.to_string(),
             "--noise-mag",
             "0.01",
             "--drop-fraction",
@@ -109,14 +110,16 @@ step_minutes = 10.0
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let j = analyze_json(&obs, &dir.path().join("an"), &["--semi-axes-km", "6,5,3"]);
-    assert_eq!(j["single_period_rejected"], true);
+    let axes = format!("{a},{b},{c}");
+    let j = analyze_json(&obs, &dir.path().join("an"), &["--semi-axes-km", &axes]);
+    assert_eq!(j["single_period_rejected"], true, "{mode}");
     let (f1, f2) = (f(&j, "f1_per_hour"), f(&j, "f2_per_hour"));
     let (s1, s2) = (f(&j, "f1_sigma_per_hour"), f(&j, "f2_sigma_per_hour"));
     let f_phi_l = 1.0 / (24.0 * p_phi_l);
     let f_psi = 1.0 / (24.0 * p_psi);
-    // The fitted lattice: each base is a small combination n f_phi_L + m f_psi of the truth, to
-    // within 3 standard errors (n, m up to 3).
+    eprintln!(
+        "{mode}: f1 = {f1:.7} +- {s1:.1e}, f2 = {f2:.7} +- {s2:.1e} /h; truth f_phi_L = {f_phi_l:.7}, f_psi = {f_psi:.7} /h"
+    );
     for (name, fb, sb) in [("f1", f1, s1), ("f2", f2, s2)] {
         let best = (-3..=3)
             .flat_map(|n| (-3..=3).map(move |m| (n, m)))
@@ -124,29 +127,48 @@ step_minutes = 10.0
             .fold(f64::INFINITY, f64::min);
         assert!(
             best <= 3.0 * sb,
-            "{name} = {fb}/h is {best} from every combination (sigma {sb})"
+            "{mode} {name} = {fb}/h is {best} from every combination (sigma {sb})"
         );
     }
-    // The true reading is admissible, its periods within 3 sigma (propagated through the basis:
-    // g = f2 - a f1 has sigma <= s2 + a s1; a psi multiplier of 2 halves it).
+    // Periods of a reading: combinations g = f2 - a f1 (a <= 2) of the bases have
+    // sigma <= s2 + 2 s1, and P_phi_L = 1/(f_phi_S - f_psi) adds one more such error.
     let readings = j["interpretations"].as_array().unwrap();
-    let tol_f = 3.0 * (s2 + 2.0 * s1);
+    let tol_f = 3.0 * 2.0 * (s2 + 2.0 * s1);
     let truth = readings.iter().find(|r| {
-        r["mode"] == "LAM"
-            && r["convention"] == "L"
+        r["mode"] == mode
             && r["admissible"] == true
             && (1.0 / (24.0 * f(r, "p_phi_l_days")) - f_phi_l).abs() <= tol_f
             && (1.0 / (24.0 * f(r, "p_psi_days")) - f_psi).abs() <= tol_f
     });
     let truth = truth.unwrap_or_else(|| {
         panic!(
-            "no admissible LAM L reading near P_phi_L = {p_phi_l} d, P_psi = {p_psi} d:\n{}",
+            "no admissible {mode} reading near P_phi_L = {p_phi_l} d, P_psi = {p_psi} d:\n{}",
             serde_json::to_string_pretty(readings).unwrap()
         )
     });
+    eprintln!(
+        "{mode}: true reading [{}] {}",
+        truth["basis"], truth["description"]
+    );
     // Solved at the true shape, the ellipsoid forbids none of the significant terms.
-    assert_eq!(truth["forbidden_terms"].as_array().unwrap().len(), 0);
+    assert_eq!(
+        truth["forbidden_terms"].as_array().unwrap().len(),
+        0,
+        "{mode}"
+    );
     assert!(truth["state"].is_object());
+}
+
+/// Table 1's LAM cases 1-2 (6 x 5 x 3 km).
+#[test]
+fn simulated_lam_is_recovered_with_its_true_reading() {
+    recover("LAM", [6.0, 5.0, 3.0], 0.171, 0.493, 7);
+}
+
+/// Table 1's SAM cases 1-2 (6 x 5 x 3 km).
+#[test]
+fn simulated_sam_is_recovered_with_its_true_reading() {
+    recover("SAM", [6.0, 5.0, 3.0], 0.317, 0.692, 11);
 }
 
 /// 'Oumuamua (Fraser et al. 2018, H_r): the single period is rejected and a two-period solution
