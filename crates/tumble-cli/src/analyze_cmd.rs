@@ -265,6 +265,7 @@ fn fit_json(fit: &Fit, best_bic: f64) -> Value {
         "reduced_chi2": fit.reduced_chi2,
         "rms_residual_mag": fit.rms_residual_mag,
         "n_parameters": fit.n_parameters,
+        "red_noise_beta": fit.red_noise_beta,
     });
     if fit.is_two_period() {
         v["f1_per_hour"] = json!(per_hour(fit.freqs_cpd[0]));
@@ -961,7 +962,8 @@ fn report_html(
     let s = &a.single;
     let _ = write!(
         h,
-        "<h2>One period or two</h2><p>Best single period: <b>{:.5} &plusmn; {:.5} h</b> (order {}, BIC {:.1}, rms {:.4} mag){}.</p>",
+        "<h2>One period or two</h2><p>Standard errors are scaled by the reduced &chi;&sup2; and by the red-noise factor &beta; of the residuals.</p>\
+         <p>Best single period: <b>{:.5} &plusmn; {:.5} h</b> (order {}, BIC {:.1}, rms {:.4} mag){}.</p>",
         24.0 * s.period_days(0),
         24.0 * s.sigma_freqs_cpd[0] / (s.freqs_cpd[0] * s.freqs_cpd[0]),
         s.order,

@@ -1357,3 +1357,84 @@ fn near_degenerate_frequencies_are_reported_not_fitted() {
         }
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// 9. Red noise
+// ---------------------------------------------------------------------------------------------
+
+/// AR(1) noise of unit marginal variance and lag-1 correlation `rho` over consecutive points,
+/// restarted at each night.
+fn ar1(rng: &mut Pcg64Mcg, t: &[f64], rho: f64) -> Vec<f64> {
+    let mut out = Vec::with_capacity(t.len());
+    let mut x = normal(rng);
+    for i in 0..t.len() {
+        if i > 0 && t[i] - t[i - 1] > 0.2 {
+            x = normal(rng);
+        } else if i > 0 {
+            x = rho * x + (1.0 - rho * rho).sqrt() * normal(rng);
+        }
+        out.push(x);
+    }
+    out
+}
+
+/// Pull widths of the frequency over realisations, against the independent truth of the
+/// simulation: with white noise `beta` stays near 1; with AR(1) noise (rho = 0.9, correlation
+/// length ~10 points) the plain standard errors are too small by a factor of about 2 (measured:
+/// pull RMS 2.0), and the red-noise factor brings the pull width back near 1 (measured 0.79: the
+/// time-averaging estimate is conservative). Tolerances: 40 draws fix a pull width to ~11%
+/// (1/sqrt(80)), i.e. 3 sigma ~ 0.35; beta itself is an estimate good to ~25% (8+ bins per
+/// size), so the inflated pulls are required within [0.6, 1.4] and the plain ones to exceed
+/// 1 + 0.35 + 0.25 = 1.6.
+#[test]
+fn red_noise_factor_restores_honest_errors() {
+    let mut rng = Pcg64Mcg::seed_from_u64(9001);
+    // 8 nights x 6 h at 5 min: 576 points.
+    let t: Vec<f64> = (0..8)
+        .flat_map(|night| (0..72).map(move |i| f64::from(night) + f64::from(i) * 5.0 / 1440.0))
+        .collect();
+    let f_true = 24.0 / 5.3;
+    let signal = |t: f64| 0.2 * (2.0 * TAU * f_true * t).cos() + 0.05 * (TAU * f_true * t).sin();
+    let (mut plain, mut inflated, mut betas_white, mut betas_red) =
+        (vec![], vec![], vec![], vec![]);
+    for _ in 0..PULL_DRAWS {
+        let white: Vec<f64> = t
+            .iter()
+            .map(|&t| signal(t) + 0.01 * normal(&mut rng))
+            .collect();
+        let d = FitData::new(&t, &white, Some(&vec![0.01; t.len()])).unwrap();
+        let f = fit(&d, &[f_true], 2, true).unwrap();
+        betas_white.push(f.red_noise_beta(&d));
+        let noise = ar1(&mut rng, &t, 0.9);
+        let red: Vec<f64> = t
+            .iter()
+            .zip(&noise)
+            .map(|(&t, n)| signal(t) + 0.01 * n)
+            .collect();
+        let d = FitData::new(&t, &red, Some(&vec![0.01; t.len()])).unwrap();
+        let f = fit(&d, &[f_true], 2, true).unwrap();
+        let sigma = f.sigma_freqs_cpd[0];
+        plain.push((f.freqs_cpd[0] - f_true) / sigma);
+        let g = f.clone().with_red_noise(&d);
+        betas_red.push(g.red_noise_beta);
+        assert!((g.sigma_freqs_cpd[0] / sigma - g.red_noise_beta).abs() < 1e-12);
+        inflated.push((g.freqs_cpd[0] - f_true) / g.sigma_freqs_cpd[0]);
+    }
+    let rms = |v: &[f64]| (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    eprintln!(
+        "beta white {:.3}, beta red {:.3}; pull rms plain {:.3}, inflated {:.3}",
+        mean(&betas_white),
+        mean(&betas_red),
+        rms(&plain),
+        rms(&inflated)
+    );
+    assert!(
+        mean(&betas_white) < 1.15,
+        "white noise: beta {}",
+        mean(&betas_white)
+    );
+    assert!(rms(&plain) > 1.6, "plain pulls {}", rms(&plain));
+    let w = rms(&inflated);
+    assert!((0.6..=1.4).contains(&w), "inflated pulls {w}");
+}

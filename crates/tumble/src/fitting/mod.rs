@@ -377,6 +377,10 @@ impl FitData {
     }
 }
 
+/// Fewest bins a bin size of [`Fit::red_noise_beta`] must have: the RMS of 8 bin means is known
+/// to about 25%, enough for a factor that only inflates errors.
+pub const RED_NOISE_MIN_BINS: usize = 8;
+
 /// A Fourier term: frequency `j f1 + k f2` (`k = 0` in a single-period series).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 pub struct Term {
@@ -437,6 +441,9 @@ pub struct Fit {
     pub iterations: usize,
     /// Reference time of the phases, days (same origin as the data).
     pub t_ref_days: f64,
+    /// The factor by which the standard errors were inflated for time-correlated residuals
+    /// ([`Fit::with_red_noise`]); 1 for a plain fit.
+    pub red_noise_beta: f64,
 }
 
 impl Fit {
@@ -536,6 +543,80 @@ impl Fit {
             }
         }
         (count.max(1), amp)
+    }
+
+    /// The "time-averaging" red-noise factor of Pont, Zucker & Queloz (2006) and Winn et al.
+    /// (2008): the residuals, normalised to unit variance (`r sqrt(w) / sqrt(reduced chi2)`), are
+    /// averaged in bins of `n = 2, 4, 8, ...` consecutive points within each block; for white noise
+    /// the RMS of the bin means is `sqrt(M/(M - 1)) / sqrt(n)` over `M` bins, and `beta` is the
+    /// mean over the bin sizes (with at least [`RED_NOISE_MIN_BINS`] bins each) of the measured
+    /// RMS over that, floored at 1. The covariance of a least-squares fit assumes independent
+    /// errors; residuals that stay correlated over many points (seeing, extinction, an imperfect
+    /// model) make its standard errors too small by about `beta`.
+    pub fn red_noise_beta(&self, data: &FitData) -> f64 {
+        let r = self.residuals_mag(data);
+        let scale = self.reduced_chi2.max(f64::MIN_POSITIVE).sqrt();
+        let z: Vec<f64> = r
+            .iter()
+            .zip(&data.w)
+            .map(|(r, w)| r * w.sqrt() / scale)
+            .collect();
+        let mut idx: Vec<usize> = (0..z.len()).collect();
+        idx.sort_by(|&a, &b| {
+            (data.group[a], data.t[a])
+                .partial_cmp(&(data.group[b], data.t[b]))
+                .unwrap_or(std::cmp::Ordering::Equal)
+        });
+        let runs: Vec<&[usize]> = idx
+            .chunk_by(|&a, &b| data.group[a] == data.group[b])
+            .collect();
+        let mut betas = Vec::new();
+        let mut n = 2;
+        loop {
+            let (mut sum_sq, mut m) = (0.0, 0usize);
+            for run in &runs {
+                for bin in run.chunks_exact(n) {
+                    let mean = bin.iter().map(|&i| z[i]).sum::<f64>() / n as f64;
+                    sum_sq += mean * mean;
+                    m += 1;
+                }
+            }
+            if m < RED_NOISE_MIN_BINS {
+                break;
+            }
+            let measured = (sum_sq / m as f64).sqrt();
+            let white = (m as f64 / (m as f64 - 1.0)).sqrt() / (n as f64).sqrt();
+            betas.push(measured / white);
+            n *= 2;
+        }
+        if betas.is_empty() {
+            return 1.0;
+        }
+        (betas.iter().sum::<f64>() / betas.len() as f64).max(1.0)
+    }
+
+    /// The fit with its standard errors multiplied by [`Fit::red_noise_beta`] (frequencies, zero
+    /// points, term amplitudes; term S/N and significance recomputed).
+    pub fn with_red_noise(mut self, data: &FitData) -> Fit {
+        let beta = self.red_noise_beta(data) / self.red_noise_beta;
+        if beta == 1.0 {
+            return self;
+        }
+        for s in &mut self.sigma_freqs_cpd {
+            *s *= beta;
+        }
+        for o in &mut self.offsets {
+            if let Some(s) = &mut o.sigma_mag {
+                *s *= beta;
+            }
+        }
+        for t in &mut self.terms {
+            t.sigma_amplitude_mag *= beta;
+            t.snr /= beta;
+            t.significant = t.snr >= crate::tolerances::FIT_SIGNIFICANT_TERM_SNR;
+        }
+        self.red_noise_beta *= beta;
+        self
     }
 
     /// Significant terms.
@@ -660,6 +741,7 @@ fn dress(data: &FitData, layout: &Layout, r: model::Refined, order: usize, refin
         n_parameters: p,
         bic: bic(r.chi2, n, p),
         iterations: r.iterations,
+        red_noise_beta: 1.0,
         t_ref_days: data.t_ref_days,
     }
 }

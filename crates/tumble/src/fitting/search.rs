@@ -11,6 +11,8 @@
 //!    `+-box` around the pair with the `search_order` series, Levenberg-Marquardt at `order` from
 //!    the grid's best point; the refined solutions, freed of duplicates, are the candidates, ranked
 //!    by BIC (all at the same order, so by chi-square). The best is refitted at orders `2..=order`.
+//! 4. **Errors.** Every reported fit's standard errors are inflated by its red-noise factor
+//!    ([`Fit::with_red_noise`]).
 
 use rayon::prelude::*;
 
@@ -369,6 +371,19 @@ pub fn analyze(
             .min_by(|a, b| a.bic.total_cmp(&b.bic))
     });
     let delta_bic = two.as_ref().map(|t| single.bic - t.bic);
+    // Standard errors of every reported fit allow for time-correlated residuals.
+    let red = |f: Fit| f.with_red_noise(data);
+    let single = red(single);
+    let single_monomodal = single_monomodal.map(red);
+    let two = two.map(red);
+    let single_candidates: Vec<Fit> = single_candidates.into_iter().map(red).collect();
+    let kept: Vec<Candidate> = kept
+        .into_iter()
+        .map(|c| Candidate {
+            fit: red(c.fit),
+            seed_cpd: c.seed_cpd,
+        })
+        .collect();
     Ok(Analysis {
         periodogram,
         peaks,
