@@ -49,6 +49,7 @@ impl Layout {
 }
 
 /// Phase of term `(j, k)` in radians at `t` (days from the reference time).
+#[cfg(test)]
 #[inline]
 fn phase(term: Term, freqs_cpd: &[f64], t: f64) -> f64 {
     let f = f64::from(term.j) * freqs_cpd[0]
@@ -60,9 +61,45 @@ fn phase(term: Term, freqs_cpd: &[f64], t: f64) -> f64 {
     TAU * f * t
 }
 
-/// Fill one design row; `row.len() == layout.n_linear()`.
+/// Highest `|j|` or `|k|` of a layout's terms.
+fn max_index(layout: &Layout) -> usize {
+    layout
+        .terms
+        .iter()
+        .map(|t| t.j.unsigned_abs().max(t.k.unsigned_abs()) as usize)
+        .max()
+        .unwrap_or(0)
+}
+
+/// Fill one design row; `row.len() == layout.n_linear()`. The sinusoids come from phasor
+/// products ([`design_row_fast`]); `design_row_direct` (one `sin_cos` per term) is the reference
+/// it is tested against.
 #[inline]
 fn design_row(data: &FitData, layout: &Layout, freqs_cpd: &[f64], n: usize, row: &mut [f64]) {
+    // Orders are at most 32 (`fit` checks).
+    let mut pow1 = [(1.0, 0.0); 33];
+    let mut pow2 = [(1.0, 0.0); 33];
+    let m = max_index(layout).min(32);
+    design_row_fast(
+        data,
+        layout,
+        freqs_cpd,
+        n,
+        &mut pow1[..=m],
+        &mut pow2[..=m],
+        row,
+    );
+}
+
+/// One `sin_cos` per term: the reference of [`design_row`].
+#[cfg(test)]
+fn design_row_direct(
+    data: &FitData,
+    layout: &Layout,
+    freqs_cpd: &[f64],
+    n: usize,
+    row: &mut [f64],
+) {
     row.fill(0.0);
     row[0] = 1.0;
     if let Some(col) = data.offset_col[data.group[n]] {
@@ -74,6 +111,52 @@ fn design_row(data: &FitData, layout: &Layout, freqs_cpd: &[f64], n: usize, row:
         let col = layout.term_col(i);
         row[col] = c;
         row[col + 1] = s;
+    }
+}
+
+/// A design row by phasor products: `e^{i(j a + k b)} = (e^{ia})^j (e^{ib})^k` from two `sin_cos`
+/// per point instead of one per term. Each product adds an eps or so, so a row of order `m` is good
+/// to ~`2m` eps (absolute, on values of size 1); tested against `design_row_direct`.
+#[inline]
+fn design_row_fast(
+    data: &FitData,
+    layout: &Layout,
+    freqs_cpd: &[f64],
+    n: usize,
+    pow1: &mut [(f64, f64)],
+    pow2: &mut [(f64, f64)],
+    row: &mut [f64],
+) {
+    row.fill(0.0);
+    row[0] = 1.0;
+    if let Some(col) = data.offset_col[data.group[n]] {
+        row[1 + col] = 1.0;
+    }
+    let t = data.t[n];
+    let mul = |a: (f64, f64), b: (f64, f64)| (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0);
+    let fill = |pow: &mut [(f64, f64)], f: f64| {
+        let (s, c) = (TAU * f * t).sin_cos();
+        pow[0] = (1.0, 0.0);
+        for q in 1..pow.len() {
+            pow[q] = mul(pow[q - 1], (c, s));
+        }
+    };
+    fill(pow1, freqs_cpd[0]);
+    if freqs_cpd.len() > 1 {
+        fill(pow2, freqs_cpd[1]);
+    }
+    for (i, &term) in layout.terms.iter().enumerate() {
+        let z1 = pow1[term.j.unsigned_abs() as usize];
+        let z1 = if term.j < 0 { (z1.0, -z1.1) } else { z1 };
+        let z = if term.k == 0 {
+            z1
+        } else {
+            let z2 = pow2[term.k.unsigned_abs() as usize];
+            mul(z1, if term.k < 0 { (z2.0, -z2.1) } else { z2 })
+        };
+        let col = layout.term_col(i);
+        row[col] = z.0;
+        row[col + 1] = z.1;
     }
 }
 
@@ -374,4 +457,39 @@ pub fn min_combination_cpd(f1_cpd: f64, f2_cpd: f64, order: usize) -> f64 {
         }
     }
     best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The phasor rows against one `sin_cos` per term, for orders up to 12 over a span of 30 d at
+    /// frequencies up to 20 c/d (phases up to ~2e4 rad, where `sin_cos` itself rounds the phase
+    /// to ~2e4 eps): agreement to 1e-11 absolute covers both routes' rounding.
+    #[test]
+    fn phasor_rows_match_direct_sin_cos() {
+        let t: Vec<f64> = (0..200)
+            .map(|i| 30.0 * (f64::from(i) / 199.0).powf(1.3))
+            .collect();
+        let mag = vec![0.0; t.len()];
+        let data = FitData::new(&t, &mag, None).expect("valid");
+        for (order, f) in [(1usize, [0.7, 3.1]), (4, [5.3, 1.7]), (12, [19.9, 0.13])] {
+            for two in [false, true] {
+                let layout = Layout {
+                    n_offsets: 0,
+                    terms: terms(order, two),
+                };
+                let freqs: &[f64] = if two { &f } else { &f[..1] };
+                let p = layout.n_linear();
+                let (mut a, mut b) = (vec![0.0; p], vec![0.0; p]);
+                for n in 0..data.len() {
+                    design_row(&data, &layout, freqs, n, &mut a);
+                    design_row_direct(&data, &layout, freqs, n, &mut b);
+                    for (x, y) in a.iter().zip(&b) {
+                        assert!((x - y).abs() < 1e-11, "order {order}: {x} vs {y}");
+                    }
+                }
+            }
+        }
+    }
 }
