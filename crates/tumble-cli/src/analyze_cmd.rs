@@ -74,6 +74,13 @@ pub struct AnalyzeArgs {
     /// Further base frequencies to try, cycles/hour (comma-separated).
     #[arg(long, value_delimiter = ',')]
     pub seed_per_hour: Vec<f64>,
+    /// Also scan the whole (f1, f2) plane up to --global-fmax-per-hour (default: the highest seed
+    /// base) and refine its best local minima.
+    #[arg(long)]
+    pub global_scan: bool,
+    /// Upper end of the global scan, cycles/hour.
+    #[arg(long)]
+    pub global_fmax_per_hour: Option<f64>,
     /// Two-period candidates listed.
     #[arg(long, default_value_t = 10)]
     pub candidates: usize,
@@ -436,6 +443,8 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
         seed_peaks: args.seed_peaks,
         extra_seeds_cpd: args.seed_per_hour.iter().map(|f| 24.0 * f).collect(),
         max_candidates: args.candidates,
+        global_scan: args.global_scan,
+        global_fmax_cpd: args.global_fmax_per_hour.map(|f| 24.0 * f),
         ..SearchOptions::default()
     };
     let bar = Bar::new("two-period search");
@@ -507,6 +516,7 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
         "fmin_per_hour": per_hour(analysis.fmin_cpd),
         "seed_bases_per_hour": analysis.bases_cpd.iter().map(|f| per_hour(*f)).collect::<Vec<_>>(),
         "pairs_scanned": analysis.pairs_scanned,
+        "global_scan_evaluations": analysis.global_evaluations,
         "candidates": analysis.candidates.iter().enumerate().map(|(i, c)| {
             let mut v = fit_json(&c.fit, best_two_bic);
             v["rank"] = json!(i + 1);

@@ -1438,3 +1438,53 @@ fn red_noise_factor_restores_honest_errors() {
     let w = rms(&inflated);
     assert!((0.6..=1.4).contains(&w), "inflated pulls {w}");
 }
+
+/// The global scan finds a pair that no seed points to: the same tumbler as
+/// `analyze_two_period_tumbler`, but the only seed is a base far from both frequencies
+/// (`seed_peaks = 0`, one extra seed at 1 c/d), so the seeded search alone cannot reach the truth
+/// and the global scan up to 4 c/d must.
+#[test]
+fn global_scan_finds_an_unseeded_pair() {
+    let mut rng = Pcg64Mcg::seed_from_u64(504);
+    let t = consecutive_nights(&mut rng, 10, 8.0, 10.0);
+    let (f1, f2) = (0.126 * 24.0, 0.135 * 24.0);
+    let mag: Vec<f64> = t
+        .iter()
+        .map(|&t| {
+            let (a, b) = (TAU * f1 * t, TAU * f2 * t);
+            17.0 + 0.16 * (2.0 * a).cos()
+                + 0.11 * (2.0 * b).sin()
+                + 0.05 * (a + b).cos()
+                + 0.04 * (a - b).sin()
+                + 0.02 * normal(&mut rng)
+        })
+        .collect();
+    let data = FitData::new(&t, &mag, Some(&vec![0.02; t.len()])).unwrap();
+    let seeded = SearchOptions {
+        seed_peaks: 0,
+        extra_seeds_cpd: vec![1.0],
+        ..SearchOptions::default()
+    };
+    let a = analyze(&data, &seeded, &NoProgress).unwrap();
+    assert!(a.candidates.is_empty(), "one seed makes no pair");
+    assert_eq!(a.global_evaluations, 0);
+    let global = SearchOptions {
+        global_scan: true,
+        global_fmax_cpd: Some(4.0),
+        ..seeded
+    };
+    let a = analyze(&data, &global, &NoProgress).unwrap();
+    assert!(a.global_evaluations > 1000);
+    let best = &a.candidates[0].fit;
+    eprintln!(
+        "global scan: best {:?} +- {:?}",
+        best.freqs_cpd, best.sigma_freqs_cpd
+    );
+    assert!(
+        (best.freqs_cpd[0] - f1).abs() < FOUND_SIGMAS * best.sigma_freqs_cpd[0]
+            && (best.freqs_cpd[1] - f2).abs() < FOUND_SIGMAS * best.sigma_freqs_cpd[1],
+        "best {:?}, truth ({f1}, {f2})",
+        best.freqs_cpd
+    );
+    assert!(a.single_period_rejected);
+}

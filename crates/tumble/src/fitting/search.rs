@@ -50,6 +50,12 @@ pub struct SearchOptions {
     pub box_half_width_resolutions: f64,
     /// Step of the two-period scan (default 0.25).
     pub box_step_resolutions: f64,
+    /// Also scan the whole plane `fmin <= f1 < f2 <= global_fmax_cpd` (step `box_step`, at
+    /// `search_order`), and refine its best local minima, so that a pair with no periodogram peak
+    /// near it is not missed. Default off (the cost grows as the square of the range).
+    pub global_scan: bool,
+    /// Upper end of the global scan, c/d (default: the highest base candidate).
+    pub global_fmax_cpd: Option<f64>,
 }
 
 impl Default for SearchOptions {
@@ -65,6 +71,8 @@ impl Default for SearchOptions {
             max_candidates: 10,
             box_half_width_resolutions: 1.0,
             box_step_resolutions: 0.25,
+            global_scan: false,
+            global_fmax_cpd: None,
         }
     }
 }
@@ -123,6 +131,11 @@ impl SearchOptions {
         if !(w.is_finite() && w > 0.0 && w <= 10.0) {
             return bad("box_half_width_resolutions", w, "must be in (0, 10]");
         }
+        if let Some(f) = self.global_fmax_cpd
+            && !(f.is_finite() && f > 0.0)
+        {
+            return bad("global_fmax_cpd", f, "must be positive");
+        }
         if !(s.is_finite() && s > 0.0 && s <= w) {
             return bad(
                 "box_step_resolutions",
@@ -171,6 +184,8 @@ pub struct Analysis {
     pub single_period_rejected: bool,
     /// Pairs of base candidates whose boxes were scanned.
     pub pairs_scanned: usize,
+    /// Grid points of the global scan (0 when off).
+    pub global_evaluations: usize,
 }
 
 /// Order of the single-period scans.
@@ -349,6 +364,30 @@ pub fn analyze(
             out
         })
         .collect();
+    let mut global_evaluations = 0;
+    if opts.global_scan {
+        let fmax = opts
+            .global_fmax_cpd
+            .unwrap_or_else(|| bases.iter().copied().fold(fmin_base, f64::max));
+        let (found, evaluations) =
+            global_minima(data, &scan_layout, opts, fmin_base, fmax, res, min_comb)?;
+        global_evaluations = evaluations;
+        let refined: Vec<Candidate> = found
+            .par_iter()
+            .filter_map(|&f| {
+                let fit = fit(data, &f, opts.order, true).ok()?;
+                let (f1, f2) = (fit.freqs_cpd[0], fit.freqs_cpd[1]);
+                (f1 >= fmin_base
+                    && f2 >= fmin_base
+                    && min_combination_cpd(f1, f2, opts.order) >= min_comb)
+                    .then(|| Candidate {
+                        fit: normalise_pair(fit),
+                        seed_cpd: f,
+                    })
+            })
+            .collect();
+        candidates.extend(refined);
+    }
     candidates.sort_by(|a, b| a.fit.bic.total_cmp(&b.fit.bic));
     let mut kept: Vec<Candidate> = Vec::new();
     for c in candidates {
@@ -397,7 +436,80 @@ pub fn analyze(
         single_period_rejected: delta_bic.is_some_and(|d| d > FIT_BIC_STRONG_EVIDENCE),
         delta_bic,
         pairs_scanned: pairs.len(),
+        global_evaluations,
     })
+}
+
+/// Most grid points a global scan may evaluate (about a minute of work for 300 points).
+pub const GLOBAL_SCAN_MAX_EVALUATIONS: usize = 2_000_000;
+/// Local minima of the global scan refined by Levenberg-Marquardt.
+const GLOBAL_MINIMA: usize = 20;
+
+/// The best local minima (8-neighbour) of chi-square over the grid `fmin <= f1 < f2 <= fmax`.
+fn global_minima(
+    data: &FitData,
+    layout: &Layout,
+    opts: &SearchOptions,
+    fmin: f64,
+    fmax: f64,
+    res: f64,
+    min_comb: f64,
+) -> Result<(Vec<[f64; 2]>, usize), FitError> {
+    let step = opts.box_step_resolutions * res;
+    let n = ((fmax - fmin) / step).floor() as usize + 1;
+    let evaluations = n * n.saturating_sub(1) / 2;
+    if fmax <= fmin || evaluations > GLOBAL_SCAN_MAX_EVALUATIONS {
+        return Err(FitError::InvalidParameter {
+            name: "global_fmax_cpd",
+            value: fmax,
+            reason: "the global scan would need no or too many grid points (at most GLOBAL_SCAN_MAX_EVALUATIONS): narrow the range or widen box_step_resolutions",
+        });
+    }
+    let f = |i: usize| fmin + i as f64 * step;
+    // chi2[i][k] for k > i; infinite where degenerate or not evaluated.
+    let rows: Vec<Vec<f64>> = (0..n)
+        .into_par_iter()
+        .map(|i| {
+            (0..n)
+                .map(|k| {
+                    if k <= i || min_combination_cpd(f(i), f(k), opts.search_order) < min_comb {
+                        return f64::INFINITY;
+                    }
+                    model::chi2_at(data, layout, &[f(i), f(k)]).unwrap_or(f64::INFINITY)
+                })
+                .collect()
+        })
+        .collect();
+    let mut minima: Vec<(f64, [f64; 2])> = Vec::new();
+    for i in 0..n {
+        for k in i + 1..n {
+            let c = rows[i][k];
+            if !c.is_finite() {
+                continue;
+            }
+            let mut is_min = true;
+            for di in -1i64..=1 {
+                for dk in -1i64..=1 {
+                    if di == 0 && dk == 0 {
+                        continue;
+                    }
+                    let (a, b) = (i as i64 + di, k as i64 + dk);
+                    if a < 0 || b < 0 || a as usize >= n || b as usize >= n {
+                        continue;
+                    }
+                    if rows[a as usize][b as usize] < c {
+                        is_min = false;
+                    }
+                }
+            }
+            if is_min {
+                minima.push((c, [f(i), f(k)]));
+            }
+        }
+    }
+    minima.sort_by(|a, b| a.0.total_cmp(&b.0));
+    minima.truncate(GLOBAL_MINIMA);
+    Ok((minima.into_iter().map(|(_, f)| f).collect(), evaluations))
 }
 
 /// Order a two-period fit so that `f1 < f2`, swapping `j` and `k` of every term.
