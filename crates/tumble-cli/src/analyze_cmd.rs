@@ -524,7 +524,14 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
             v
         }).collect::<Vec<_>>(),
         "interpretations": readings.iter().map(reading_json).collect::<Vec<_>>(),
-        "spectrum_peaks_per_hour": peaks.iter().map(|p| json!({"freq_per_hour": per_hour(p.freq_cpd), "snr": p.snr, "power": p.power})).collect::<Vec<_>>(),
+        "spectrum_peaks_per_hour": peaks.iter().map(|p| {
+            let mut v = json!({"freq_per_hour": per_hour(p.freq_cpd), "period_hours": 24.0 / p.freq_cpd, "snr": p.snr, "power": p.power});
+            if let Some(a) = &p.alias_of {
+                v["alias_of_per_hour"] = json!(per_hour(a.parent_freq_cpd));
+                v["alias_kind"] = serde_json::to_value(a.kind).unwrap_or_default();
+            }
+            v
+        }).collect::<Vec<_>>(),
     });
     if let Some(two) = &analysis.two {
         summary["f1_per_hour"] = json!(per_hour(two.freqs_cpd[0]));
@@ -557,6 +564,10 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
     if let Some(published) = published_comparison(args, &fit_data, &analysis)? {
         summary["published"] = published;
     }
+    write_atomic(
+        &out("peaks.json"),
+        serde_json::to_string_pretty(&summary["spectrum_peaks_per_hour"])?.as_bytes(),
+    )?;
     let text = serde_json::to_string_pretty(&summary)?;
     write_atomic(&out("summary.json"), text.as_bytes())?;
     let html = report_html(

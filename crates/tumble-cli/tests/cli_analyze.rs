@@ -43,6 +43,7 @@ fn analyze_json(input: &Path, out: &Path, extra: &[&str]) -> Value {
         "data_fit.csv",
         "spectrum.csv",
         "interpretations.json",
+        "peaks.json",
     ] {
         assert!(out.join(f).exists(), "{f} missing");
     }
