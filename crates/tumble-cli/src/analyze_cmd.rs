@@ -18,6 +18,7 @@ use tumble::spectra::{
 use tumble::timeseries::TimeSeries;
 
 use crate::csvio::{CsvColumns, csv_text, ensure_dir, read_series, write_atomic};
+use crate::html::escape;
 use crate::plot::{self, Panel, Series};
 use crate::progress_bar::Bar;
 
@@ -685,12 +686,6 @@ fn print_summary(a: &Analysis, readings: &[BasisReading]) {
             readings.len()
         );
     }
-}
-
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
 }
 
 fn write_outputs(

@@ -28,6 +28,7 @@ fn print_line(args: std::fmt::Arguments<'_>) {
 
 mod analyze_cmd;
 mod csvio;
+mod html;
 mod identify_cmd;
 mod observe_cmd;
 mod plot;

@@ -29,6 +29,7 @@ use tumble::spectra::{
 use tumble::timeseries::TimeSeries;
 
 use crate::csvio::{csv_text, ensure_dir, write_atomic, write_columns};
+use crate::html::escape;
 use crate::plot::{self, Panel, Series};
 use crate::progress_bar::Bar;
 
@@ -599,12 +600,6 @@ fn md_to_html_table(md: &str) -> String {
     }
     html.push_str("</table>\n");
     html
-}
-
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
 }
 
 fn report_html(
