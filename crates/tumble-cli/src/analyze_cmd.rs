@@ -53,7 +53,7 @@ pub struct AnalyzeArgs {
     pub json: bool,
     #[arg(long, value_enum, default_value_t = InputFormat::Auto)]
     pub format: InputFormat,
-    /// ALCDEF: per-block zero points.
+    /// Per-block zero points (ALCDEF blocks, or CSV blocks from --block-col; auto fits those of a CSV).
     #[arg(long, value_enum, default_value_t = ZeroPointArg::Auto)]
     pub zero_point: ZeroPointArg,
     /// ALCDEF: keep observer-frame times (do not add LTCDAYS to uncorrected blocks).
