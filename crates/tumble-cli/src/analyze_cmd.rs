@@ -11,7 +11,7 @@ use clap::{Args, ValueEnum};
 use serde_json::{Value, json};
 use tumble::alcdef::{self, CombineOptions, ZeroPoint};
 use tumble::fitting::{Analysis, Fit, FitData, SearchOptions, analyze};
-use tumble::interpretation::{AxisRatioRange, InterpretOptions, Reading, interpret};
+use tumble::interpretation::{AxisRatioRange, BasisReading, InterpretOptions, interpret_bases};
 use tumble::spectra::{
     CleanOptions, FreqGrid, PeakOptions, SumMethod, clean, find_peaks, spectral_window,
 };
@@ -307,100 +307,37 @@ fn terms_json(fit: &Fit) -> Value {
     )
 }
 
-/// A physical reading of the fitted lattice, in one of its bases.
-#[derive(serde::Serialize)]
-pub struct BasisReading {
-    /// The basis `(g1, g2)` read, in terms of the fitted `(f1, f2)`.
-    pub basis: String,
-    pub g1_per_hour: f64,
-    pub g2_per_hour: f64,
-    #[serde(flatten)]
-    pub reading: Reading,
-}
-
-/// The fit's frequencies `j f1 + k f2` are a lattice, and `(f1, f2)` is only one of its bases:
-/// `(f1, f2 - a f1)` and `(f1 - a f2, f2)` span the same frequencies, and a base of the lightcurve
-/// is often a combination such as 2/P_phi_S = 2/P_phi_L + 2/P_psi. Every small unimodular change
-/// of basis (a = 1, 2) with positive frequencies above the search's lowest is read as well, with
-/// the significant terms mapped to the new basis.
+/// The readings of a two-period fit's lattice ([`interpret_bases`]).
 fn readings_of_lattice(
     two: &Fit,
     fmin_cpd: f64,
     axis_ratios: AxisRatioRange,
     nominal: Option<[f64; 3]>,
 ) -> Result<Vec<BasisReading>> {
-    let (f1, f2) = (two.freqs_cpd[0], two.freqs_cpd[1]);
     let terms: Vec<(i32, i32)> = two.significant_terms().iter().map(|t| (t.j, t.k)).collect();
-    // (label, g1, g2, map of (j, k) to the new basis)
-    type Map = fn(i32, i32, i32) -> (i32, i32);
-    let mut bases: Vec<(String, f64, f64, i32, Map)> =
-        vec![("f1, f2".into(), f1, f2, 0, |j, k, _| (j, k))];
-    for a in 1..=2 {
-        // j f1 + k f2 = (j + a k) f1 + k (f2 - a f1)
-        bases.push((
-            format!("f1, f2 - {a} f1"),
-            f1,
-            f2 - f64::from(a) * f1,
-            a,
-            |j, k, a| (j + a * k, k),
-        ));
-        // j f1 + k f2 = j (f1 - a f2) + (k + a j) f2
-        bases.push((
-            format!("f1 - {a} f2, f2"),
-            f1 - f64::from(a) * f2,
-            f2,
-            a,
-            |j, k, a| (j, k + a * j),
-        ));
-    }
     let opts = InterpretOptions {
         axis_ratios,
         nominal_semi_axes_km: nominal,
         ..InterpretOptions::default()
     };
-    let mut out = Vec::new();
-    for (label, g1, g2, a, map) in bases {
-        if !(g1 >= fmin_cpd && g2 >= fmin_cpd) || (g1 - g2).abs() <= 1e-9 * g1.max(g2) {
-            continue;
-        }
-        let mapped: Vec<(i32, i32)> = terms.iter().map(|&(j, k)| map(j, k, a)).collect();
-        // The readings name the basis (g1, g2) as f1, f2: say what they are in the fitted terms.
-        let (n1, n2) = match label.split_once(", ") {
-            Some((a, b)) => (
-                if a == "f1" {
-                    a.to_string()
-                } else {
-                    format!("({a})")
-                },
-                if b == "f2" {
-                    b.to_string()
-                } else {
-                    format!("({b})")
-                },
-            ),
-            None => ("f1".to_string(), "f2".to_string()),
-        };
-        for mut reading in interpret(g1, g2, &mapped, &opts)? {
-            reading.description = reading
-                .description
-                .replace("/f1", "/\u{1}")
-                .replace("/f2", &format!("/{n2}"))
-                .replace("/\u{1}", &format!("/{n1}"));
-            out.push(BasisReading {
-                basis: label.clone(),
-                g1_per_hour: per_hour(g1),
-                g2_per_hour: per_hour(g2),
-                reading,
-            });
-        }
-    }
-    // Admissible first, then fewer forbidden terms, the fitted basis before the others.
-    out.sort_by_key(|r| (!r.reading.admissible, r.reading.forbidden_terms.len()));
-    Ok(out)
+    Ok(interpret_bases(
+        two.freqs_cpd[0],
+        two.freqs_cpd[1],
+        &terms,
+        fmin_cpd,
+        &opts,
+    )?)
 }
 
 fn reading_json(r: &BasisReading) -> Value {
-    serde_json::to_value(r).unwrap_or(Value::Null)
+    let mut v = serde_json::to_value(r).unwrap_or(Value::Null);
+    if let Some(o) = v.as_object_mut() {
+        o.remove("g1_cpd");
+        o.remove("g2_cpd");
+        o.insert("g1_per_hour".into(), json!(per_hour(r.g1_cpd)));
+        o.insert("g2_per_hour".into(), json!(per_hour(r.g2_cpd)));
+    }
+    v
 }
 
 pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
@@ -802,7 +739,8 @@ fn write_outputs(
     )?;
     write_atomic(
         &out("interpretations.json"),
-        serde_json::to_string_pretty(readings)?.as_bytes(),
+        serde_json::to_string_pretty(&readings.iter().map(reading_json).collect::<Vec<_>>())?
+            .as_bytes(),
     )?;
 
     // Plots.

@@ -1,11 +1,11 @@
 //! The whole analysis of the 'Oumuamua compilation (Fraser et al. 2018, H_r; 339 points over
 //! 5.25 d): seed periodogram, one- and two-period searches with Levenberg-Marquardt, the readings
-//! of the best pair in its bases, and CLEAN of the corrected data. Target: under 5 s on 2 cores.
+//! of the best pair in its bases (`interpret_bases`), and CLEAN of the corrected data. Target: under 5 s on 2 cores.
 //! (`tumble analyze` adds reading the CSV, plots and the report.)
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use tumble::fitting::{FitData, SearchOptions, analyze};
-use tumble::interpretation::{InterpretOptions, interpret};
+use tumble::interpretation::{InterpretOptions, interpret_bases};
 use tumble::progress::NoProgress;
 use tumble::spectra::{CleanOptions, clean};
 use tumble::timeseries::TimeSeries;
@@ -31,10 +31,11 @@ fn whole(t: &[f64], m: &[f64], e: &[f64]) -> usize {
     let a = analyze(&data, &SearchOptions::default(), &NoProgress).expect("analysis");
     let two = a.two.as_ref().expect("a two-period fit");
     let terms: Vec<(i32, i32)> = two.significant_terms().iter().map(|t| (t.j, t.k)).collect();
-    let readings = interpret(
+    let readings = interpret_bases(
         two.freqs_cpd[0],
         two.freqs_cpd[1],
         &terms,
+        a.fmin_cpd,
         &InterpretOptions::default(),
     )
     .expect("readings");

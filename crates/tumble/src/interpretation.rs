@@ -991,3 +991,87 @@ fn reading(
         description,
     })
 }
+
+/// A reading of the fitted frequency lattice in one of its bases (see [`interpret_bases`]).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct BasisReading {
+    /// The basis `(g1, g2)` read, in terms of the fitted `(f1, f2)`, e.g. `"f1, f2 - 2 f1"`.
+    pub basis: String,
+    pub g1_cpd: f64,
+    pub g2_cpd: f64,
+    /// The reading of `(g1, g2)`; its description names them in the fitted terms.
+    #[serde(flatten)]
+    pub reading: Reading,
+}
+
+/// [`interpret`] of the whole lattice `j f1 + k f2`, not just of the basis `(f1, f2)` a fit
+/// happened to choose: `(f1, f2 - a f1)` and `(f1 - a f2, f2)` span the same frequencies, and a
+/// base of a lightcurve is often a combination such as `2/P_phi_S = 2/P_phi_L + 2/P_psi`. Every
+/// such change of basis with `a = 1, 2` whose frequencies stay at or above `fmin_cpd` is read too,
+/// with the significant terms mapped to it (`j f1 + k f2 = (j + a k) f1 + k (f2 - a f1)
+/// = j (f1 - a f2) + (k + a j) f2`). Admissible readings first, then fewer forbidden terms.
+pub fn interpret_bases(
+    f1_cpd: f64,
+    f2_cpd: f64,
+    significant_terms: &[(i32, i32)],
+    fmin_cpd: f64,
+    opts: &InterpretOptions,
+) -> Result<Vec<BasisReading>, InterpretError> {
+    // (label, name of g1, name of g2, g1, g2, the terms in that basis)
+    let mut bases = vec![(
+        "f1, f2".to_string(),
+        "f1".to_string(),
+        "f2".to_string(),
+        f1_cpd,
+        f2_cpd,
+        significant_terms.to_vec(),
+    )];
+    for a in 1..=2 {
+        let af = f64::from(a);
+        bases.push((
+            format!("f1, f2 - {a} f1"),
+            "f1".to_string(),
+            format!("(f2 - {a} f1)"),
+            f1_cpd,
+            f2_cpd - af * f1_cpd,
+            significant_terms
+                .iter()
+                .map(|&(j, k)| (j + a * k, k))
+                .collect(),
+        ));
+        bases.push((
+            format!("f1 - {a} f2, f2"),
+            format!("(f1 - {a} f2)"),
+            "f2".to_string(),
+            f1_cpd - af * f2_cpd,
+            f2_cpd,
+            significant_terms
+                .iter()
+                .map(|&(j, k)| (j, k + a * j))
+                .collect(),
+        ));
+    }
+    let mut out = Vec::new();
+    for (basis, n1, n2, g1, g2, terms) in bases {
+        if !(g1 >= fmin_cpd && g2 >= fmin_cpd) || (g1 - g2).abs() <= 1e-9 * g1.max(g2) {
+            continue;
+        }
+        for mut reading in interpret(g1, g2, &terms, opts)? {
+            // `interpret` names the basis f1, f2: say what it is in the fitted terms.
+            reading.description = reading
+                .description
+                .replace("/f1", "/\u{1}")
+                .replace("/f2", &format!("/{n2}"))
+                .replace("/\u{1}", &format!("/{n1}"));
+            out.push(BasisReading {
+                basis: basis.clone(),
+                g1_cpd: g1,
+                g2_cpd: g2,
+                reading,
+            });
+        }
+    }
+    // Stable: within equal keys the fitted basis stays first.
+    out.sort_by_key(|r| (!r.reading.admissible, r.reading.forbidden_terms.len()));
+    Ok(out)
+}

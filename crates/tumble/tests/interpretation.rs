@@ -11,7 +11,7 @@ use rand_pcg::Pcg64;
 use tumble::dynamics::{Body, Convention, DynamicsError, Mode, SpinState, ratio_bound};
 use tumble::interpretation::{
     AxisRatioRange, Base, InterpretError, InterpretOptions, MAX_GRID_POINTS, Reading, ShapeSource,
-    interpret,
+    interpret, interpret_bases,
 };
 use tumble::signatures::ellipsoid_forbids;
 
@@ -772,4 +772,49 @@ fn size_only_scales_energy_and_momentum() {
     assert!(rel(small.periods.phi_s_days, large.periods.phi_s_days) < SCALE_TOL);
     assert!(rel(4.0 * small.energy_km2_per_day2, large.energy_km2_per_day2) < SCALE_TOL);
     assert!(rel(4.0 * small.momentum_km2_per_day, large.momentum_km2_per_day) < SCALE_TOL);
+}
+
+/// A fit that lands on the basis (1/P_phi_L, 2/P_phi_S) of a LAM (as the synthetic recovery of
+/// `tumble analyze` does): no reading of that pair alone is the true state, but the basis
+/// (f1, f2 - 2 f1) = (1/P_phi_L, 2/P_psi) is, and `interpret_bases` finds it admissible at the
+/// true shape, its terms mapped (j f1 + k f2 -> (j + 2k) f1 + k g2), with the description in the
+/// fitted terms. Periods to 1e-12: a few roundings of sums of frequencies.
+#[test]
+fn interpret_bases_reads_changes_of_basis() {
+    let (_, mode, axes, p_phi_l, p_psi) = TABLE1[0];
+    let f_phi_s = 1.0 / p_phi_l + 1.0 / p_psi;
+    let (f1, f2) = (1.0 / p_phi_l, 2.0 * f_phi_s);
+    let opts = InterpretOptions {
+        nominal_semi_axes_km: Some(axes),
+        ..InterpretOptions::default()
+    };
+    // Significant terms in the fitted basis: f2 - 2 f1 = 2/P_psi (allowed) and f1 = 1/P_phi_L.
+    let terms = [(-2, 1), (1, 0), (0, 1)];
+    let plain = interpret(f1, f2, &terms, &opts).unwrap();
+    let is_truth = |r: &Reading| {
+        r.mode == mode && rel(r.p_phi_l_days, p_phi_l) < 1e-12 && rel(r.p_psi_days, p_psi) < 1e-12
+    };
+    assert!(
+        !plain.iter().any(is_truth),
+        "the fitted basis alone has no true reading"
+    );
+    let all = interpret_bases(f1, f2, &terms, 0.1, &opts).unwrap();
+    let truth = all
+        .iter()
+        .find(|b| is_truth(&b.reading))
+        .expect("the true reading in a changed basis");
+    assert_eq!(truth.basis, "f1, f2 - 2 f1");
+    assert!(rel(truth.g2_cpd, 2.0 / p_psi) < 1e-12);
+    assert!(truth.reading.admissible);
+    // (-2, 1) -> (0, 1) = 2/P_psi, (1, 0) -> (1, 0), (0, 1) -> (2, 1) = 2/P_phi_L + 2/P_psi: all
+    // allowed in a LAM with psi multiplier 2.
+    assert!(truth.reading.forbidden_terms.is_empty());
+    assert!(
+        truth.reading.description.contains("2/(f2 - 2 f1)"),
+        "{}",
+        truth.reading.description
+    );
+    // Every basis kept has both frequencies >= fmin (f1 - 2 f2 < 0 is dropped).
+    assert!(!all.iter().any(|b| b.basis == "f1 - 2 f2, f2"));
+    assert!(all.iter().all(|b| b.g1_cpd >= 0.1 && b.g2_cpd >= 0.1));
 }
