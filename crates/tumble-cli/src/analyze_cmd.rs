@@ -62,9 +62,10 @@ pub struct AnalyzeArgs {
     /// Highest order of the two-period Fourier series.
     #[arg(long, default_value_t = 4)]
     pub order: usize,
-    /// Highest frequency of the seed periodogram and the spectra, cycles/hour.
-    #[arg(long, default_value_t = 2.0)]
-    pub fmax_per_hour: f64,
+    /// Highest frequency searched and shown in the spectra, cycles/hour (default: the data's
+    /// pseudo-Nyquist frequency, half the inverse of the typical spacing within a block).
+    #[arg(long)]
+    pub fmax_per_hour: Option<f64>,
     /// Lowest base frequency, cycles/hour (default: half a cycle over the span, or a third of a
     /// cycle over the longest block when zero points are fitted).
     #[arg(long)]
@@ -341,11 +342,10 @@ fn reading_json(r: &BasisReading) -> Value {
 }
 
 pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
-    if !(args.fmax_per_hour.is_finite() && args.fmax_per_hour > 0.0) {
-        bail!(
-            "--fmax-per-hour must be positive, got {}",
-            args.fmax_per_hour
-        );
+    if let Some(f) = args.fmax_per_hour
+        && !(f.is_finite() && f > 0.0)
+    {
+        bail!("--fmax-per-hour must be positive, got {f}");
     }
     for (name, v) in [
         ("--b-over-a", &args.b_over_a),
@@ -376,7 +376,7 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
     ensure_dir(&args.out)?;
     let opts = SearchOptions {
         order: args.order,
-        fmax_cpd: 24.0 * args.fmax_per_hour,
+        fmax_cpd: args.fmax_per_hour.map(|f| 24.0 * f),
         fmin_cpd: args.fmin_per_hour.map(|f| 24.0 * f),
         seed_peaks: args.seed_peaks,
         extra_seeds_cpd: args.seed_per_hour.iter().map(|f| 24.0 * f).collect(),
@@ -410,7 +410,7 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
     let corrected = adopted.corrected_mag(&fit_data);
     let t_rel: Vec<f64> = fit_data.t_days().iter().map(|t| t - t0).collect();
     let series = TimeSeries::new(t_rel.clone(), corrected.clone(), loaded.err.clone())?;
-    let fmax_cpd = 24.0 * args.fmax_per_hour;
+    let fmax_cpd = analysis.fmax_cpd;
     let clean_bar = Bar::new("CLEAN");
     let cl = clean(
         &series,

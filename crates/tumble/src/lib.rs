@@ -18,13 +18,17 @@
 //! Lomb-Scargle, peaks).
 
 pub mod alcdef;
+pub mod analysis;
+pub mod content;
 pub mod dynamics;
 pub mod elliptic;
 pub mod fitting;
 pub mod geometry;
 pub mod interpretation;
+pub mod lattice;
 pub mod observing;
 pub mod progress;
+pub mod recovery;
 pub mod rendering;
 pub mod scattering;
 pub mod shapes;

@@ -340,6 +340,27 @@ fn mat_t_vec(r: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
     [0, 1, 2].map(|j| r[0][j] * v[0] + r[1][j] * v[1] + r[2][j] * v[2])
 }
 
+/// Flux of `mesh` at one attitude, given the body-frame unit vectors to the Sun and the observer:
+/// every facet through `law` (the exact path of [`render`], without distances). For callers that
+/// sample attitudes rather than times, e.g. [`crate::content::torus_content`].
+pub fn flux_at_attitude(
+    mesh: &Mesh,
+    law: &crate::scattering::PhaseLaw,
+    sun_body: [f64; 3],
+    observer_body: [f64; 3],
+) -> f64 {
+    let (s, o) = (sun_body, observer_body);
+    let mut sum = 0.0;
+    for (n, a) in mesh.normals().iter().zip(mesh.areas_km2()) {
+        let mu0 = n[0] * s[0] + n[1] * s[1] + n[2] * s[2];
+        let mu = n[0] * o[0] + n[1] * o[1] + n[2] * o[2];
+        if mu0 > 0.0 && mu > 0.0 {
+            sum += a * mu * law.reflectance(mu0, mu);
+        }
+    }
+    sum
+}
+
 /// Flux at one time by the exact path: every facet through the law.
 fn flux_exact(scene: &Scene<'_>, t_days: f64) -> Result<(f64, f64), RenderError> {
     let d = scene.geometry.at(t_days)?;
@@ -347,14 +368,7 @@ fn flux_exact(scene: &Scene<'_>, t_days: f64) -> Result<(f64, f64), RenderError>
     let s = mat_t_vec(&r, d.sun);
     let o = mat_t_vec(&r, d.observer);
     let law = scene.law.at_phase(d.phase_rad);
-    let mut sum = 0.0;
-    for (n, a) in scene.mesh.normals().iter().zip(scene.mesh.areas_km2()) {
-        let mu0 = n[0] * s[0] + n[1] * s[1] + n[2] * s[2];
-        let mu = n[0] * o[0] + n[1] * o[1] + n[2] * o[2];
-        if mu0 > 0.0 && mu > 0.0 {
-            sum += a * mu * law.reflectance(mu0, mu);
-        }
-    }
+    let sum = flux_at_attitude(scene.mesh, &law, s, o);
     let dist2 = (d.sun_distance_au * d.observer_distance_au).powi(2);
     Ok((sum / dist2, d.phase_rad))
 }

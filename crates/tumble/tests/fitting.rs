@@ -1285,7 +1285,7 @@ fn bad_input_gives_typed_errors() {
             ..SearchOptions::default()
         },
         SearchOptions {
-            fmax_cpd: -1.0,
+            fmax_cpd: Some(-1.0),
             ..SearchOptions::default()
         },
         SearchOptions {

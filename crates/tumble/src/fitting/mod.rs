@@ -46,6 +46,7 @@
 //! assert!((best.terms[1].amplitude_mag - 0.2).abs() < 1e-9);
 //! ```
 
+pub mod lines;
 mod model;
 mod search;
 
@@ -343,6 +344,40 @@ impl FitData {
             .fold(0.0, f64::max)
     }
 
+    /// The typical spacing of consecutive points within a block (the median), days; `None` if
+    /// no block has two distinct times.
+    pub fn typical_cadence_days(&self) -> Option<f64> {
+        let mut idx: Vec<usize> = (0..self.t.len()).collect();
+        idx.sort_by(|&a, &b| {
+            (self.group[a], self.t[a])
+                .partial_cmp(&(self.group[b], self.t[b]))
+                .unwrap_or(std::cmp::Ordering::Equal)
+        });
+        let mut gaps: Vec<f64> = idx
+            .windows(2)
+            .filter(|w| self.group[w[0]] == self.group[w[1]])
+            .map(|w| self.t[w[1]] - self.t[w[0]])
+            .filter(|&d| d > 0.0)
+            .collect();
+        if gaps.is_empty() {
+            return None;
+        }
+        gaps.sort_by(f64::total_cmp);
+        Some(gaps[gaps.len() / 2])
+    }
+
+    /// The default highest frequency of a search: the pseudo-Nyquist frequency
+    /// `1/(2 typical cadence)` (uneven sampling carries information beyond it, but a lightcurve
+    /// sampled at that cadence does not resolve a line above it within a night), at least
+    /// [`AUTO_FMAX_MIN_RESOLUTIONS`] resolution elements `1/T`.
+    pub fn auto_fmax_cpd(&self) -> f64 {
+        let floor = AUTO_FMAX_MIN_RESOLUTIONS / self.span_days;
+        match self.typical_cadence_days() {
+            Some(dt) => (0.5 / dt).max(floor),
+            None => floor,
+        }
+    }
+
     /// Number of fitted zero points.
     pub fn n_offsets(&self) -> usize {
         self.offset_col.iter().flatten().count()
@@ -376,6 +411,10 @@ impl FitData {
         (0..count.len()).find(|&g| count[g] > 0 && self.offset_col[g].is_none())
     }
 }
+
+/// The automatic highest frequency is at least this many resolution elements `1/T` (sparse data
+/// with one point per night would otherwise get a range below its own resolution).
+pub const AUTO_FMAX_MIN_RESOLUTIONS: f64 = 20.0;
 
 /// Fewest bins a bin size of [`Fit::red_noise_beta`] must have: the RMS of 8 bin means is known
 /// to about 25%, enough for a factor that only inflates errors.

@@ -17,10 +17,12 @@
 use rayon::prelude::*;
 
 use super::model::{self, Layout, min_combination_cpd, terms};
+use super::lines::{self, LineEstimate, RelationLattice};
 use super::{Fit, FitData, FitError, fit};
 use crate::progress::Progress;
 use crate::spectra::{
-    FreqGrid, LombScargleOptions, Peak, PeakOptions, Periodogram, find_peaks, lomb_scargle,
+    FreqGrid, LombScargleOptions, LsMethod, Peak, PeakOptions, Periodogram, find_peaks,
+    lomb_scargle,
 };
 use crate::timeseries::TimeSeries;
 use crate::tolerances::{
@@ -38,8 +40,9 @@ pub struct SearchOptions {
     pub single_max_order: usize,
     /// Lowest base frequency, c/d (default `0.5/T`).
     pub fmin_cpd: Option<f64>,
-    /// Highest frequency of the seed periodogram, c/d (default 50).
-    pub fmax_cpd: f64,
+    /// Highest frequency searched, c/d (default `None`: the pseudo-Nyquist frequency of the
+    /// data, [`FitData::auto_fmax_cpd`]).
+    pub fmax_cpd: Option<f64>,
     /// Number of periodogram peaks that seed the search (default 6).
     pub seed_peaks: usize,
     /// Further base frequencies to try, c/d (e.g. published values).
@@ -65,7 +68,7 @@ impl Default for SearchOptions {
             search_order: 3,
             single_max_order: 8,
             fmin_cpd: None,
-            fmax_cpd: 50.0,
+            fmax_cpd: None,
             seed_peaks: 6,
             extra_seeds_cpd: Vec::new(),
             max_candidates: 10,
@@ -103,11 +106,13 @@ impl SearchOptions {
                 "must be in 1..=24",
             );
         }
-        if !(self.fmax_cpd.is_finite() && self.fmax_cpd > 0.0) {
-            return bad("fmax_cpd", self.fmax_cpd, "must be positive");
+        if let Some(f) = self.fmax_cpd
+            && !(f.is_finite() && f > 0.0)
+        {
+            return bad("fmax_cpd", f, "must be positive");
         }
         if let Some(f) = self.fmin_cpd
-            && !(f.is_finite() && f > 0.0 && f < self.fmax_cpd)
+            && !(f.is_finite() && f > 0.0 && self.fmax_cpd.is_none_or(|m| f < m))
         {
             return bad("fmin_cpd", f, "must be positive and below fmax_cpd");
         }
@@ -172,6 +177,8 @@ pub struct Analysis {
     pub single_monomodal: Option<Fit>,
     /// Lowest base frequency searched, c/d.
     pub fmin_cpd: f64,
+    /// Highest frequency searched, c/d.
+    pub fmax_cpd: f64,
     /// The single-period solutions from every base candidate at the scan order, best first.
     pub single_candidates: Vec<Fit>,
     /// The best two-period fit (order chosen by BIC), if any could be fitted.
@@ -186,8 +193,15 @@ pub struct Analysis {
     pub pairs_scanned: usize,
     /// Grid points of the global scan (0 when off).
     pub global_evaluations: usize,
+    /// The prewhitened lines, strongest first.
+    pub lines: Vec<LineEstimate>,
+    /// The lattices their integer relations suggest, best first (each seeds a fit).
+    pub relation_lattices: Vec<RelationLattice>,
 }
 
+/// Accuracy of the seed periodogram's fast (NUFFT) sums relative to its largest power: far below
+/// any peak that seeds a fit, and the periodogram is reported only as a plot and a table.
+const SEED_LS_REL_TOL: f64 = 1e-6;
 /// Order of the single-period scans.
 const SINGLE_SCAN_ORDER: usize = 4;
 /// Step of the single-period scans, in `1/T`.
@@ -218,6 +232,14 @@ pub fn analyze(
         0.5 * res
     };
     let fmin_base = opts.fmin_cpd.unwrap_or(fmin_default);
+    let fmax_cpd = opts.fmax_cpd.unwrap_or_else(|| data.auto_fmax_cpd());
+    if fmax_cpd <= fmin_base {
+        return Err(FitError::InvalidParameter {
+            name: "fmax_cpd",
+            value: fmax_cpd,
+            reason: "is not above the lowest base frequency (fmin): the data's cadence and span leave no frequency to search",
+        });
+    }
 
     // 1. Seeds.
     let series = TimeSeries::new(
@@ -227,8 +249,14 @@ pub fn analyze(
             .then(|| data.weights().iter().map(|w| 1.0 / w.sqrt()).collect()),
     )
     .map_err(crate::spectra::SpectraError::from)?;
-    let grid = FreqGrid::from_range(res.min(opts.fmax_cpd * 0.5), opts.fmax_cpd, res / 10.0)?;
-    let periodogram = lomb_scargle(&series, &grid, &LombScargleOptions::default())?;
+    let grid = FreqGrid::from_range(res.min(fmax_cpd * 0.5), fmax_cpd, res / 10.0)?;
+    let ls_opts = LombScargleOptions {
+        method: LsMethod::Fast {
+            rel_tol: SEED_LS_REL_TOL,
+        },
+        ..LombScargleOptions::default()
+    };
+    let periodogram = lomb_scargle(&series, &grid, &ls_opts)?;
     let mut peak_opts = PeakOptions::for_span(span);
     peak_opts.min_snr = 1.0;
     peak_opts.max_peaks = opts.seed_peaks.max(1);
@@ -364,6 +392,30 @@ pub fn analyze(
             out
         })
         .collect();
+    // Seeds from the relations of the prewhitened lines: straight to Levenberg-Marquardt (the
+    // relation fixes each base to a fraction of 1/T).
+    let found_lines = lines::prewhiten(data, fmin_base, fmax_cpd);
+    let relations =
+        lines::relation_lattices(&found_lines, span, fmax_cpd, RELATION_CANDIDATES);
+    let relation_seeds: Vec<[f64; 2]> = relations
+        .iter()
+        .filter_map(|r| searchable_basis(r.g_cpd, fmin_base, min_comb, opts.order))
+        .collect();
+    let from_relations: Vec<Candidate> = relation_seeds
+        .par_iter()
+        .filter_map(|&f| {
+            let fit = fit(data, &f, opts.order, true).ok()?;
+            let (f1, f2) = (fit.freqs_cpd[0], fit.freqs_cpd[1]);
+            (f1 >= fmin_base
+                && f2 >= fmin_base
+                && min_combination_cpd(f1, f2, opts.order) >= min_comb)
+                .then(|| Candidate {
+                    fit: normalise_pair(fit),
+                    seed_cpd: f,
+                })
+        })
+        .collect();
+    candidates.extend(from_relations);
     let mut global_evaluations = 0;
     if opts.global_scan {
         let fmax = opts
@@ -430,6 +482,7 @@ pub fn analyze(
         single,
         single_monomodal,
         fmin_cpd: fmin_base,
+        fmax_cpd,
         single_candidates,
         two,
         candidates: kept,
@@ -437,7 +490,22 @@ pub fn analyze(
         delta_bic,
         pairs_scanned: pairs.len(),
         global_evaluations,
+        lines: found_lines,
+        relation_lattices: relations,
     })
+}
+
+/// Relation lattices that seed fits.
+const RELATION_CANDIDATES: usize = 8;
+
+/// A basis of the lattice of `g` (reduced, `g1 < g2`) whose frequencies are both at least `fmin`
+/// and whose design is not degenerate: `g` itself, else `(g2 - g1, g2)`, `(g2, g1 + g2)`.
+fn searchable_basis(g: [f64; 2], fmin: f64, min_comb: f64, order: usize) -> Option<[f64; 2]> {
+    let [g1, g2] = g;
+    [[g1, g2], [g2 - g1, g2], [g2, g1 + g2], [g2, g2 + 2.0 * g1]]
+        .into_iter()
+        .map(|[a, b]| if a <= b { [a, b] } else { [b, a] })
+        .find(|&[a, b]| a >= fmin && b >= fmin && min_combination_cpd(a, b, order) >= min_comb)
 }
 
 /// Most grid points a global scan may evaluate (about a minute of work for 300 points).

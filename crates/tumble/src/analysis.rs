@@ -1,0 +1,303 @@
+//! The blind analysis of a lightcurve: from photometry to ranked physical readings.
+//!
+//! The pipeline joins [`crate::fitting`] (one- and two-period Fourier fits, the choice between
+//! them), [`crate::lattice`] (the lattice of the significant terms and its bases) and
+//! [`crate::interpretation`] (which bases can be `(f_phi, f_psi)` of a torque-free ellipsoid), and
+//! ranks the readings. Front ends (the CLI's `analyze`, the injection-recovery harness of
+//! [`crate::recovery`]) call [`analyze`] and present its [`Report`].
+//!
+//! # Readings from the lattice
+//!
+//! The readings are not made from the fit's basis alone. The significant terms of the best
+//! two-period fit span a lattice `L`; its reduced basis and every other basis with coefficients of
+//! at most [`AnalysisOptions::max_basis_coef`] in it ([`crate::lattice::small_bases`]), and the
+//! bases of the three index-2 lattices containing `L` (a weak line can leave the data one index
+//! short of what the ellipsoid shows), are each read by [`crate::interpretation::interpret`].
+//! Readings that are inadmissible for every shape of the range, or that need a term a triaxial
+//! ellipsoid cannot produce, are dropped; the rest are the same physical state whenever their
+//! mode, `P_phi_L` and `P_psi` agree (to [`SAME_READING_REL`]), and are merged.
+
+use crate::fitting::{self, Analysis, FitData, FitError, SearchOptions};
+use crate::interpretation::{InterpretError, InterpretOptions, Reading, interpret};
+use crate::lattice::{self, IBasis, IVec};
+use crate::progress::Progress;
+
+/// Two readings are one state when mode agrees and `P_phi_L`, `P_psi` agree to this (relative):
+/// readings of one lattice differ by integer combinations, i.e. by far more than this.
+pub const SAME_READING_REL: f64 = 1e-6;
+
+/// Options of [`analyze`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct AnalysisOptions {
+    pub search: SearchOptions,
+    pub interpret: InterpretOptions,
+    /// Largest coefficient, in the reduced basis, of the basis vectors read (default 2).
+    pub max_basis_coef: i64,
+    /// Most readings returned in [`Report::readings_ranked`] (default 40).
+    pub max_readings: usize,
+}
+
+impl Default for AnalysisOptions {
+    fn default() -> Self {
+        AnalysisOptions {
+            search: SearchOptions::default(),
+            interpret: InterpretOptions::default(),
+            max_basis_coef: 2,
+            max_readings: 40,
+        }
+    }
+}
+
+/// What went wrong.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum AnalysisError {
+    #[error(transparent)]
+    Fit(#[from] FitError),
+    #[error(transparent)]
+    Interpret(#[from] InterpretError),
+    #[error("invalid analysis option {name} = {value}: {reason}")]
+    InvalidOption {
+        name: &'static str,
+        value: f64,
+        reason: &'static str,
+    },
+}
+
+/// The lattice of the best two-period fit's significant terms.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct LatticeReport {
+    /// The reduced basis in the fit's `(j, k)` coordinates (columns `b1`, `b2`).
+    pub basis: IBasis,
+    /// Its frequencies `g1 < g2`, c/d.
+    pub g_cpd: [f64; 2],
+    /// Index of the term lattice in the fit's basis (1: the fit's basis is the lattice's).
+    pub index: i64,
+    /// The significant terms in the reduced basis, with their amplitudes (mag).
+    pub terms: Vec<(IVec, f64)>,
+}
+
+/// A physical reading with its place in the ranking.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct RankedReading {
+    /// 1 = best.
+    pub rank: usize,
+    /// Lower is better (see the module docs).
+    pub score: f64,
+    /// The basis read, in the fit's `(f1, f2)`, e.g. `"f1, f2 - 2 f1"` or `"f1/2, f2"`.
+    pub basis: String,
+    pub g1_cpd: f64,
+    pub g2_cpd: f64,
+    #[serde(flatten)]
+    pub reading: Reading,
+}
+
+/// The result of [`analyze`].
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct Report {
+    pub fit: Analysis,
+    pub lattice: Option<LatticeReport>,
+    /// Best first.
+    pub readings_ranked: Vec<RankedReading>,
+    /// Readings the data do not tell apart from the best.
+    pub indistinguishable_readings: usize,
+    /// What the user should know: poor fits, data that cannot answer, absorbed power.
+    pub notes: Vec<String>,
+}
+
+/// The blind analysis of `data` (module docs).
+pub fn analyze(
+    data: &FitData,
+    opts: &AnalysisOptions,
+    progress: &dyn Progress,
+) -> Result<Report, AnalysisError> {
+    if !(1..=6).contains(&opts.max_basis_coef) {
+        return Err(AnalysisError::InvalidOption {
+            name: "max_basis_coef",
+            value: opts.max_basis_coef as f64,
+            reason: "must be in 1..=6",
+        });
+    }
+    let fit = fitting::analyze(data, &opts.search, progress)?;
+    let mut notes = Vec::new();
+    let (lattice, readings_ranked) = match fit.two.as_ref() {
+        Some(two) => readings_of(two, opts, &mut notes)?,
+        None => (None, Vec::new()),
+    };
+    let indistinguishable_readings = readings_ranked.len().min(1);
+    Ok(Report {
+        fit,
+        lattice,
+        readings_ranked,
+        indistinguishable_readings,
+        notes,
+    })
+}
+
+/// A basis to read: integer columns in fit coordinates divided by `scale` (1, or 2 for an index-2
+/// superlattice).
+struct Candidate {
+    basis: IBasis,
+    scale: i64,
+}
+
+fn basis_label(c: &Candidate) -> String {
+    let vec = |v: IVec| -> String {
+        let mut parts = Vec::new();
+        for (coef, name) in [(v[0], "f1"), (v[1], "f2")] {
+            if coef == 0 {
+                continue;
+            }
+            let sign = if coef < 0 { "-" } else { "+" };
+            let a = coef.abs();
+            let body = if a == 1 {
+                name.to_string()
+            } else {
+                format!("{a} {name}")
+            };
+            parts.push((sign, body));
+        }
+        let mut s = String::new();
+        for (i, (sign, body)) in parts.iter().enumerate() {
+            if i == 0 {
+                if *sign == "-" {
+                    s.push('-');
+                }
+            } else {
+                s.push_str(&format!(" {sign} "));
+            }
+            s.push_str(body);
+        }
+        if c.scale != 1 {
+            if parts.len() > 1 {
+                s = format!("({s})");
+            }
+            s.push_str(&format!("/{}", c.scale));
+        }
+        s
+    };
+    format!("{}, {}", vec(c.basis[0]), vec(c.basis[1]))
+}
+
+fn readings_of(
+    two: &fitting::Fit,
+    opts: &AnalysisOptions,
+    notes: &mut Vec<String>,
+) -> Result<(Option<LatticeReport>, Vec<RankedReading>), AnalysisError> {
+    let f = [two.freqs_cpd[0], two.freqs_cpd[1]];
+    let sig: Vec<&fitting::TermFit> = two.terms.iter().filter(|t| t.significant).collect();
+    let terms: Vec<IVec> = sig
+        .iter()
+        .map(|t| [i64::from(t.term.j), i64::from(t.term.k)])
+        .collect();
+    let weights: Vec<f64> = sig.iter().map(|t| t.amplitude_mag.powi(2)).collect();
+    let Some(reduced) = lattice::reduce(f, &terms, &weights) else {
+        notes.push(
+            "the significant terms of the two-period fit lie on one line of the lattice: they do \
+             not determine two base frequencies"
+                .into(),
+        );
+        return Ok((None, Vec::new()));
+    };
+    let lattice_terms = sig
+        .iter()
+        .zip(&terms)
+        .filter_map(|(t, &v)| lattice::coefficients(&reduced.basis, v).map(|c| (c, t.amplitude_mag)))
+        .collect();
+    let report = LatticeReport {
+        basis: reduced.basis,
+        g_cpd: reduced.g_cpd,
+        index: reduced.index,
+        terms: lattice_terms,
+    };
+    let mut candidates: Vec<Candidate> = lattice::small_bases(&reduced, f, opts.max_basis_coef)
+        .into_iter()
+        .map(|basis| Candidate { basis, scale: 1 })
+        .collect();
+    // Index-2 superlattices, in doubled coordinates (vectors w mean w/2, at frequencies w . f/2).
+    let doubled_terms: Vec<IVec> = terms.iter().map(|t| [2 * t[0], 2 * t[1]]).collect();
+    let f_half = [0.5 * f[0], 0.5 * f[1]];
+    for sup in lattice::index2_superlattices(&reduced.basis) {
+        if let Some(r) = lattice::reduce_lattice(sup, f_half, &doubled_terms, &weights) {
+            for basis in lattice::small_bases(&r, f_half, opts.max_basis_coef) {
+                candidates.push(Candidate { basis, scale: 2 });
+            }
+        }
+    }
+    let mut out: Vec<RankedReading> = Vec::new();
+    for c in &candidates {
+        let fs = [0, 1].map(|k| lattice::freq_of(c.basis[k], f) / c.scale as f64);
+        if !(fs[0] > 0.0 && fs[1] > 0.0) || (fs[0] - fs[1]).abs() <= 1e-9 * fs[1] {
+            continue;
+        }
+        // The terms in this basis: c = scale B^-1 t.
+        let mut mapped = Vec::new();
+        let mut ok = true;
+        let mut amps = Vec::new();
+        for (t, tf) in terms.iter().zip(&sig) {
+            let tt = [c.scale * t[0], c.scale * t[1]];
+            match lattice::coefficients(&c.basis, tt) {
+                Some(v) if v[0].abs() <= i64::from(i32::MAX) && v[1].abs() <= i64::from(i32::MAX) => {
+                    mapped.push((v[0] as i32, v[1] as i32));
+                    amps.push(tf.amplitude_mag);
+                }
+                _ => ok = false,
+            }
+        }
+        if !ok {
+            continue;
+        }
+        let label = basis_label(c);
+        for reading in interpret(fs[0], fs[1], &mapped, &opts.interpret)? {
+            if !reading.admissible || !reading.forbidden_terms.is_empty() {
+                continue;
+            }
+            if out.iter().any(|o| same_state(&o.reading, &reading)) {
+                continue;
+            }
+            let score = complexity(&reading, &mapped, &amps);
+            let mut reading = reading;
+            reading.description = rename_bases(&reading.description, &label);
+            out.push(RankedReading {
+                rank: 0,
+                score,
+                basis: label.clone(),
+                g1_cpd: fs[0],
+                g2_cpd: fs[1],
+                reading,
+            });
+        }
+    }
+    out.sort_by(|a, b| a.score.total_cmp(&b.score));
+    out.truncate(opts.max_readings);
+    for (i, r) in out.iter_mut().enumerate() {
+        r.rank = i + 1;
+    }
+    Ok((Some(report), out))
+}
+
+/// `interpret` names the bases f1 and f2: say what they are.
+fn rename_bases(description: &str, label: &str) -> String {
+    format!("{description} [basis {label}]")
+}
+
+fn same_state(a: &Reading, b: &Reading) -> bool {
+    let close = |x: f64, y: f64| (x - y).abs() <= SAME_READING_REL * x.abs().max(y.abs());
+    a.mode == b.mode && close(a.p_phi_l_days, b.p_phi_l_days) && close(a.p_psi_days, b.p_psi_days)
+}
+
+/// Mean coefficient size of the terms under a reading, weighted by squared amplitude: the
+/// number of `f_phi` and `f_psi` steps a term takes in the reading's convention.
+fn complexity(reading: &Reading, mapped: &[(i32, i32)], amps: &[f64]) -> f64 {
+    let q = f64::from(reading.psi_multiplier);
+    let (mut s, mut w) = (0.0, 0.0);
+    for (&(j, k), &a) in mapped.iter().zip(amps) {
+        let (n, m) = match reading.phi_from {
+            crate::interpretation::Base::F1 => (f64::from(j), q * f64::from(k)),
+            crate::interpretation::Base::F2 => (f64::from(k), q * f64::from(j)),
+        };
+        s += a * a * (n.abs() + 0.5 * m.abs());
+        w += a * a;
+    }
+    if w > 0.0 { s / w } else { 0.0 }
+}

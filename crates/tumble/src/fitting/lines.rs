@@ -1,0 +1,333 @@
+//! The cheap global stage of the two-period search: the lines of the lightcurve by prewhitening,
+//! and the lattices their integer relations suggest.
+//!
+//! # Prewhitening
+//!
+//! The strongest peak of the generalised Lomb-Scargle periodogram of the residuals is taken as a
+//! line; its frequency is refined on a fine local grid of the joint fit; all lines found so far and
+//! the free zero points are fitted together (linear least squares at fixed frequencies), and the
+//! residuals go round again. It stops at [`MAX_LINES`] lines or when the new line's amplitude is
+//! below [`MIN_LINE_SNR`] standard errors. This finds lines a periodogram of the raw data hides
+//! under the sidelobes of a strong one, and it works from the data's span and cadence alone.
+//!
+//! # Relations
+//!
+//! A two-period lightcurve's lines lie on a lattice `j g1 + k g2`. Any two independent lines
+//! `nu_a`, `nu_b` span a sublattice of it of some small index `d`, so the lattice is one of the
+//! superlattices of `span(nu_a, nu_b)` of index `d = 1..=MAX_RELATION_INDEX` (duals of the
+//! sublattices of `Z^2` of index d, in Hermite normal form). Each candidate is reduced so that
+//! `nu_a` and `nu_b` have small coefficients, and every other line is tested as a lattice point of
+//! order at most [`MAX_RELATION_ORDER`] within its frequency tolerance. A candidate is scored by the
+//! description length it saves: a line explained at order `o` costs `2 ln(2 o + 1)` nats (which
+//! combination) instead of `ln(range / (2 tol))` (where it is), so dense lattices and high orders,
+//! which explain anything by chance, gain nothing. The best few candidates seed the Fourier fits.
+
+use std::f64::consts::TAU;
+
+use nalgebra::{DMatrix, DVector};
+
+use super::FitData;
+use crate::lattice::{self, IBasis, IVec};
+use crate::spectra::{FreqGrid, LombScargleOptions, LsMethod, lomb_scargle};
+use crate::timeseries::TimeSeries;
+
+/// Most lines prewhitened.
+pub const MAX_LINES: usize = 10;
+/// A line is kept while its amplitude is at least this many standard errors (`sigma sqrt(2/N)`
+/// for white noise); 4.5 keeps the false-alarm rate per line below ~1e-4 over ~1e4 independent
+/// frequencies.
+pub const MIN_LINE_SNR: f64 = 4.5;
+/// Largest index of a relation lattice over the span of two lines.
+pub const MAX_RELATION_INDEX: i64 = 4;
+/// Largest order `|j| + |k|` of a line in a relation lattice's reduced basis.
+pub const MAX_RELATION_ORDER: i64 = 6;
+/// Lines whose pairs generate relation candidates (the strongest).
+const RELATION_PAIR_LINES: usize = 6;
+/// Frequency tolerance of a relation: the line's standard error times this, plus
+/// [`RELATION_TOL_RESOLUTIONS`] of the resolution (blends and aliasing move a line by a fraction of
+/// `1/T`).
+const RELATION_TOL_SIGMAS: f64 = 4.0;
+const RELATION_TOL_RESOLUTIONS: f64 = 0.1;
+/// Oversampling of the prewhitening periodograms and of the local refinement grid.
+const PREWHITEN_OVERSAMPLING: f64 = 5.0;
+const REFINE_STEPS: i64 = 10;
+
+/// A prewhitened line.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct LineEstimate {
+    pub freq_cpd: f64,
+    pub amplitude_mag: f64,
+    /// Standard error of the frequency for an isolated sinusoid in white noise,
+    /// `sqrt(6/N) sigma / (pi A T)` (Montgomery & O'Donoghue 1999), with the residual scatter.
+    pub sigma_freq_cpd: f64,
+    pub snr: f64,
+}
+
+/// Weighted linear fit of sinusoids at `freqs` plus the zero points; returns the residuals,
+/// amplitudes and the weighted residual variance per point.
+fn fit_sinusoids(data: &FitData, freqs: &[f64]) -> Option<(Vec<f64>, Vec<f64>, f64)> {
+    let n = data.len();
+    let n_off = 1 + data.n_offsets();
+    let p = n_off + 2 * freqs.len();
+    if n <= p + 2 {
+        return None;
+    }
+    let mut ata = DMatrix::<f64>::zeros(p, p);
+    let mut aty = DVector::<f64>::zeros(p);
+    let mut row = vec![0.0; p];
+    let fill = |i: usize, row: &mut [f64]| {
+        row.fill(0.0);
+        row[0] = 1.0;
+        if let Some(c) = data.offset_col[data.group[i]] {
+            row[1 + c] = 1.0;
+        }
+        for (k, f) in freqs.iter().enumerate() {
+            let (s, c) = (TAU * f * data.t[i]).sin_cos();
+            row[n_off + 2 * k] = c;
+            row[n_off + 2 * k + 1] = s;
+        }
+    };
+    for i in 0..n {
+        fill(i, &mut row);
+        let w = data.w[i];
+        for a in 0..p {
+            let wa = w * row[a];
+            if wa == 0.0 {
+                continue;
+            }
+            aty[a] += wa * data.y[i];
+            for b in a..p {
+                ata[(a, b)] += wa * row[b];
+            }
+        }
+    }
+    for a in 0..p {
+        for b in 0..a {
+            ata[(a, b)] = ata[(b, a)];
+        }
+    }
+    let coef = ata.cholesky()?.solve(&aty);
+    let mut resid = vec![0.0; n];
+    let (mut chi2, mut sw) = (0.0, 0.0);
+    for i in 0..n {
+        fill(i, &mut row);
+        let m: f64 = row.iter().zip(coef.iter()).map(|(a, c)| a * c).sum();
+        resid[i] = data.y[i] - m;
+        chi2 += data.w[i] * resid[i] * resid[i];
+        sw += data.w[i];
+    }
+    let amps = (0..freqs.len())
+        .map(|k| coef[n_off + 2 * k].hypot(coef[n_off + 2 * k + 1]))
+        .collect();
+    Some((resid, amps, chi2 / sw))
+}
+
+fn chi2_with(data: &FitData, freqs: &[f64]) -> f64 {
+    match fit_sinusoids(data, freqs) {
+        Some((_, _, v)) => v,
+        None => f64::INFINITY,
+    }
+}
+
+/// Prewhiten `data` between `fmin_cpd` and `fmax_cpd` (module docs).
+pub fn prewhiten(data: &FitData, fmin_cpd: f64, fmax_cpd: f64) -> Vec<LineEstimate> {
+    let n = data.len();
+    let span = data.span_days();
+    let res = 1.0 / span;
+    let Ok(grid) = FreqGrid::from_range(fmin_cpd, fmax_cpd, res / PREWHITEN_OVERSAMPLING) else {
+        return Vec::new();
+    };
+    let opts = LombScargleOptions {
+        method: LsMethod::Fast { rel_tol: 1e-4 },
+        ..LombScargleOptions::default()
+    };
+    let err: Option<Vec<f64>> = data
+        .has_errors
+        .then(|| data.w.iter().map(|w| 1.0 / w.sqrt()).collect());
+    let mut freqs: Vec<f64> = Vec::new();
+    let mut resid = data.y.clone();
+    let mut out: Vec<LineEstimate> = Vec::new();
+    for _ in 0..MAX_LINES {
+        let Ok(series) = TimeSeries::new(data.t.clone(), resid.clone(), err.clone()) else {
+            break;
+        };
+        let Ok(pg) = lomb_scargle(&series, &grid, &opts) else {
+            break;
+        };
+        let Some((k, _)) = pg
+            .power
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(b.1))
+        else {
+            break;
+        };
+        // Local refinement of the new line's frequency in the joint fit.
+        let f0 = grid.freq_cpd(k);
+        let step = res / (PREWHITEN_OVERSAMPLING * REFINE_STEPS as f64);
+        let mut best = (f64::INFINITY, f0);
+        let mut trial = freqs.clone();
+        trial.push(f0);
+        for i in -REFINE_STEPS..=REFINE_STEPS {
+            let f = f0 + i as f64 * step;
+            if f <= 0.0 {
+                continue;
+            }
+            *trial.last_mut().expect("pushed") = f;
+            let v = chi2_with(data, &trial);
+            if v < best.0 {
+                best = (v, f);
+            }
+        }
+        if !best.0.is_finite() {
+            break;
+        }
+        freqs.push(best.1);
+        let Some((r, amps, var)) = fit_sinusoids(data, &freqs) else {
+            freqs.pop();
+            break;
+        };
+        let a_new = *amps.last().expect("one per frequency");
+        // Amplitude standard error of a sinusoid in white noise of this variance.
+        let sigma_a = (2.0 * var / n as f64).sqrt();
+        let snr = a_new / sigma_a;
+        if snr < MIN_LINE_SNR {
+            freqs.pop();
+            break;
+        }
+        resid = r;
+        out = freqs
+            .iter()
+            .zip(&amps)
+            .map(|(&f, &a)| LineEstimate {
+                freq_cpd: f,
+                amplitude_mag: a,
+                sigma_freq_cpd: (6.0 / n as f64).sqrt() * var.sqrt()
+                    / (std::f64::consts::PI * a.max(f64::MIN_POSITIVE) * span),
+                snr: a / sigma_a,
+            })
+            .collect();
+    }
+    out.sort_by(|a, b| b.amplitude_mag.total_cmp(&a.amplitude_mag));
+    out
+}
+
+/// A lattice suggested by the lines.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct RelationLattice {
+    /// Reduced basis frequencies `g1 < g2`, c/d.
+    pub g_cpd: [f64; 2],
+    /// Description length saved, nats (higher is better).
+    pub score: f64,
+    /// Lines explained, with their `(j, k)` in the basis.
+    pub explained: Vec<(usize, IVec)>,
+}
+
+/// Sublattices of `Z^2` of index `d` in Hermite normal form `[[a, b], [0, c]]` (rows), `a c = d`,
+/// `0 <= b < c`.
+fn hnf_of_index(d: i64) -> Vec<[[i64; 2]; 2]> {
+    let mut out = Vec::new();
+    for a in 1..=d {
+        if d % a != 0 {
+            continue;
+        }
+        let c = d / a;
+        for b in 0..c {
+            out.push([[a, b], [0, c]]);
+        }
+    }
+    out
+}
+
+/// Candidate lattices from the integer relations of `lines` (module docs), best first, at most
+/// `max_out`.
+pub fn relation_lattices(
+    lines: &[LineEstimate],
+    span_days: f64,
+    fmax_cpd: f64,
+    max_out: usize,
+) -> Vec<RelationLattice> {
+    let res = 1.0 / span_days;
+    let tol: Vec<f64> = lines
+        .iter()
+        .map(|l| RELATION_TOL_SIGMAS * l.sigma_freq_cpd + RELATION_TOL_RESOLUTIONS * res)
+        .collect();
+    let top = lines.len().min(RELATION_PAIR_LINES);
+    let mut found: Vec<RelationLattice> = Vec::new();
+    for a in 0..top {
+        for b in a + 1..top {
+            let (na, nb) = (lines[a].freq_cpd, lines[b].freq_cpd);
+            for d in 1..=MAX_RELATION_INDEX {
+                for h in hnf_of_index(d) {
+                    // The sublattice spanned by the rows (a, b), (0, c) has the basis matrix
+                    // B = [[a, 0], [b, c]] (columns); its dual, the superlattice, has the basis
+                    // B^-T = (1/d) [[c, -b], [0, a]], i.e. the columns (c, 0)/d and (-b, a)/d
+                    // in (nu_a, nu_b) coordinates: integral in units of nu/d.
+                    let [[ha, hb], [_, hc]] = h;
+                    let basis: IBasis = [[hc, 0], [-hb, ha]];
+                    let f_scaled = [na / d as f64, nb / d as f64];
+                    // Reduce with nu_a = (d, 0), nu_b = (0, d) as the terms.
+                    let Some(red) = lattice::reduce_lattice(
+                        basis,
+                        f_scaled,
+                        &[[d, 0], [0, d]],
+                        &[lines[a].amplitude_mag.powi(2), lines[b].amplitude_mag.powi(2)],
+                    ) else {
+                        continue;
+                    };
+                    let g = red.g_cpd;
+                    if !(g[0] > 0.0) || (g[1] - g[0]).abs() < 0.5 * res {
+                        continue;
+                    }
+                    let mut score = 0.0;
+                    let mut explained = Vec::new();
+                    for (l, line) in lines.iter().enumerate() {
+                        let Some((c, _)) = lattice::nearest_combination(
+                            line.freq_cpd,
+                            g,
+                            MAX_RELATION_ORDER,
+                            tol[l],
+                        ) else {
+                            continue;
+                        };
+                        let order = c[0].abs() + c[1].abs();
+                        if order > MAX_RELATION_ORDER || order == 0 {
+                            continue;
+                        }
+                        let where_bits = (fmax_cpd / (2.0 * tol[l])).max(1.0).ln();
+                        let which_bits = 2.0 * (2.0 * order as f64 + 1.0).ln();
+                        score += where_bits - which_bits;
+                        explained.push((l, c));
+                    }
+                    // The two bases themselves cost two frequencies.
+                    score -= 2.0 * (fmax_cpd / res).max(1.0).ln();
+                    if explained.len() < 3 {
+                        continue;
+                    }
+                    let same = found.iter_mut().find(|o| {
+                        (o.g_cpd[0] - g[0]).abs() < 0.25 * res
+                            && (o.g_cpd[1] - g[1]).abs() < 0.25 * res
+                    });
+                    match same {
+                        Some(o) if o.score >= score => {}
+                        Some(o) => {
+                            *o = RelationLattice {
+                                g_cpd: g,
+                                score,
+                                explained,
+                            }
+                        }
+                        None => found.push(RelationLattice {
+                            g_cpd: g,
+                            score,
+                            explained,
+                        }),
+                    }
+                }
+            }
+        }
+    }
+    found.sort_by(|a, b| b.score.total_cmp(&a.score));
+    found.truncate(max_out);
+    found
+}
