@@ -23,6 +23,7 @@ pub mod elliptic;
 pub mod fitting;
 pub mod geometry;
 pub mod interpretation;
+pub mod ls_ellipsoid;
 pub mod observing;
 pub mod progress;
 pub mod rendering;

@@ -29,6 +29,9 @@
 //! Each path has a fixed summation order and uses `mul_add` identically in every kernel
 //! variant, so it gives the same bits on every machine; the two paths differ from each other by
 //! rounding only (relative ~1e-15 x sqrt(facets)), which `tests/rendering_*.rs` bounds.
+//!
+//! For a Lommel-Seeliger ellipsoid, [`crate::ls_ellipsoid`] gives the limit of the facet sum in
+//! closed form (O(1) per time; the tessellated sum is low by ~`1/resolution^2`).
 
 use rayon::prelude::*;
 
@@ -36,7 +39,7 @@ use crate::dynamics::SpinState;
 use crate::geometry::{Geometry, GeometryError};
 use crate::progress::Progress;
 use crate::scattering::{ScatteringError, ScatteringLaw};
-use crate::shapes::Mesh;
+use crate::shapes::{Mesh, ShapeError};
 
 /// Errors of rendering.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -46,6 +49,10 @@ pub enum RenderError {
     Geometry(#[from] GeometryError),
     #[error(transparent)]
     Scattering(#[from] ScatteringError),
+    /// The shape's parameters are invalid (the semi-axes of
+    /// [`crate::ls_ellipsoid::render_ls_ellipsoid`]).
+    #[error(transparent)]
+    Shape(#[from] ShapeError),
     /// A time is not finite.
     #[error("time {index} = {value} d is not finite")]
     InvalidTime { index: usize, value: f64 },
@@ -342,11 +349,9 @@ fn mat_t_vec(r: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
 
 /// Flux at one time by the exact path: every facet through the law.
 fn flux_exact(scene: &Scene<'_>, t_days: f64) -> Result<(f64, f64), RenderError> {
-    let d = scene.geometry.at(t_days)?;
-    let r = scene.state.attitude(d.emission_time_days).matrix;
-    let s = mat_t_vec(&r, d.sun);
-    let o = mat_t_vec(&r, d.observer);
-    let law = scene.law.at_phase(d.phase_rad);
+    let f = body_frame(scene.state, scene.geometry, t_days)?;
+    let (s, o) = (f.sun, f.observer);
+    let law = scene.law.at_phase(f.phase_rad);
     let mut sum = 0.0;
     for (n, a) in scene.mesh.normals().iter().zip(scene.mesh.areas_km2()) {
         let mu0 = n[0] * s[0] + n[1] * s[1] + n[2] * s[2];
@@ -355,24 +360,36 @@ fn flux_exact(scene: &Scene<'_>, t_days: f64) -> Result<(f64, f64), RenderError>
             sum += a * mu * law.reflectance(mu0, mu);
         }
     }
-    let dist2 = (d.sun_distance_au * d.observer_distance_au).powi(2);
-    Ok((sum / dist2, d.phase_rad))
+    Ok((sum / f.dist2, f.phase_rad))
 }
 
-/// Body-frame Sun and observer directions, inverse-square factor and phase angle at one time.
-fn body_frame(
-    scene: &Scene<'_>,
+/// The geometry of one time in the body frame.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct BodyFrame {
+    /// Unit vector to the Sun, body frame.
+    pub sun: [f64; 3],
+    /// Unit vector to the observer, body frame.
+    pub observer: [f64; 3],
+    /// `(d_sun d_obs)^2` in AU^4 (1 for a fixed geometry): fluxes are divided by it.
+    pub dist2: f64,
+    pub phase_rad: f64,
+}
+
+/// Body-frame Sun and observer directions, inverse-square factor and phase angle at one time
+/// (the attitude is taken at the emission time).
+pub(crate) fn body_frame(
+    state: &SpinState,
+    geometry: &Geometry,
     t_days: f64,
-) -> Result<([f64; 3], [f64; 3], f64, f64), RenderError> {
-    let d = scene.geometry.at(t_days)?;
-    let r = scene.state.attitude(d.emission_time_days).matrix;
-    let dist2 = (d.sun_distance_au * d.observer_distance_au).powi(2);
-    Ok((
-        mat_t_vec(&r, d.sun),
-        mat_t_vec(&r, d.observer),
-        dist2,
-        d.phase_rad,
-    ))
+) -> Result<BodyFrame, RenderError> {
+    let d = geometry.at(t_days)?;
+    let r = state.attitude(d.emission_time_days).matrix;
+    Ok(BodyFrame {
+        sun: mat_t_vec(&r, d.sun),
+        observer: mat_t_vec(&r, d.observer),
+        dist2: (d.sun_distance_au * d.observer_distance_au).powi(2),
+        phase_rad: d.phase_rad,
+    })
 }
 
 /// Fluxes of a run of times by the vectorised kernels, TIME_BLOCK times per pass over the facets.
@@ -388,19 +405,22 @@ fn flux_fast_block(
     };
     let mut out = Vec::with_capacity(times.len());
     for group in times.chunks(TIME_BLOCK) {
-        let frames: Vec<_> = group.iter().map(|&t| body_frame(scene, t)).collect();
+        let frames: Vec<_> = group
+            .iter()
+            .map(|&t| body_frame(scene.state, scene.geometry, t))
+            .collect();
         // Unused slots of a short last group (and failed times) get a dummy direction.
         let mut s = [[0.0; 3]; TIME_BLOCK];
         let mut o = [[0.0; 3]; TIME_BLOCK];
         for (b, f) in frames.iter().enumerate() {
-            if let Ok((sb, ob, _, _)) = f {
-                s[b] = *sb;
-                o[b] = *ob;
+            if let Ok(f) = f {
+                s[b] = f.sun;
+                o[b] = f.observer;
             }
         }
         let sums = kernel_sum(fa, &s, &o, ls);
         for (b, f) in frames.into_iter().enumerate() {
-            out.push(f.map(|(_, _, dist2, phase)| (scale * sums[b] / dist2, phase)));
+            out.push(f.map(|f| (scale * sums[b] / f.dist2, f.phase_rad)));
         }
     }
     out
@@ -413,18 +433,12 @@ pub fn render(
     path: RenderPath,
     progress: &dyn Progress,
 ) -> Result<Lightcurve, RenderError> {
-    if times_days.is_empty() {
-        return Err(RenderError::NoTimes);
-    }
-    if let Some((index, &value)) = times_days.iter().enumerate().find(|(_, t)| !t.is_finite()) {
-        return Err(RenderError::InvalidTime { index, value });
-    }
+    check_times(times_days)?;
     scene.law.validate()?;
     progress.start(times_days.len() as u64);
-    const CHUNK: usize = 256;
     let results: Vec<Result<(f64, f64), RenderError>> = match path {
         RenderPath::Exact => times_days
-            .chunks(CHUNK)
+            .chunks(TIME_CHUNK)
             .flat_map(|c| {
                 let v: Vec<_> = c.iter().map(|&t| flux_exact(scene, t)).collect();
                 progress.advance(c.len() as u64);
@@ -452,15 +466,18 @@ pub fn render(
                 _ => None,
             };
             times_days
-                .par_chunks(CHUNK)
+                .par_chunks(TIME_CHUNK)
                 .flat_map_iter(|c| {
                     let v: Vec<_> = match (kernel, &table) {
                         (Some(k), _) => flux_fast_block(scene, &fa, k, c),
                         (None, Some(tab)) => c
                             .iter()
                             .map(|&t| {
-                                body_frame(scene, t).map(|(sb, ob, dist2, phase)| {
-                                    (table_kernel(&fa, tab, sb, ob) / dist2, phase)
+                                body_frame(scene.state, scene.geometry, t).map(|f| {
+                                    (
+                                        table_kernel(&fa, tab, f.sun, f.observer) / f.dist2,
+                                        f.phase_rad,
+                                    )
                                 })
                             })
                             .collect(),
@@ -472,6 +489,30 @@ pub fn render(
                 .collect()
         }
     };
+    lightcurve_from(times_days, results)
+}
+
+/// Times per parallel work item (and per progress report): large enough that the scheduling
+/// cost is negligible even for the O(1) closed-form models.
+pub(crate) const TIME_CHUNK: usize = 256;
+
+/// The times must be non-empty and finite.
+pub(crate) fn check_times(times_days: &[f64]) -> Result<(), RenderError> {
+    if times_days.is_empty() {
+        return Err(RenderError::NoTimes);
+    }
+    if let Some((index, &value)) = times_days.iter().enumerate().find(|(_, t)| !t.is_finite()) {
+        return Err(RenderError::InvalidTime { index, value });
+    }
+    Ok(())
+}
+
+/// The lightcurve from per-time `(flux, phase_rad)`: the first error if any, else magnitudes
+/// relative to the mean flux, refusing a dark run or dark times (where the magnitude is undefined).
+pub(crate) fn lightcurve_from(
+    times_days: &[f64],
+    results: Vec<Result<(f64, f64), RenderError>>,
+) -> Result<Lightcurve, RenderError> {
     let mut flux = Vec::with_capacity(times_days.len());
     let mut phase = Vec::with_capacity(times_days.len());
     for r in results {

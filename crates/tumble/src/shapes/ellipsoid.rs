@@ -11,7 +11,8 @@ use super::mesh::{Mesh, dot, norm, scale};
 /// lightcurve resolves.
 pub const MAX_ELLIPSOID_RESOLUTION: usize = 1024;
 
-fn check_semi_axes(semi_axes_km: [f64; 3]) -> Result<(), ShapeError> {
+/// Every semi-axis must be finite and positive.
+pub(crate) fn check_semi_axes(semi_axes_km: [f64; 3]) -> Result<(), ShapeError> {
     for (index, &value) in semi_axes_km.iter().enumerate() {
         if !(value.is_finite() && value > 0.0) {
             return Err(ShapeError::InvalidSemiAxis { index, value });

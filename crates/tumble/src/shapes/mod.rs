@@ -75,6 +75,7 @@ mod error;
 mod io;
 mod mesh;
 
+pub(crate) use ellipsoid::check_semi_axes;
 pub use ellipsoid::{
     MAX_ELLIPSOID_RESOLUTION, ellipsoid_area_km2, ellipsoid_moments_km2, ellipsoid_volume_km3,
 };
