@@ -26,6 +26,7 @@ pub mod fitting;
 pub mod geometry;
 pub mod interpretation;
 pub mod lattice;
+pub mod ls_ellipsoid;
 pub mod observing;
 pub mod progress;
 pub mod recovery;
