@@ -312,3 +312,103 @@ fn grid_coefficients(
     }
     Ok((data, mean_flux))
 }
+
+/// A state's attitudes on a fixed torus grid, reused for many geometries and flux functions (the
+/// ranking of readings tries many of both for each state). Sequential: callers parallelise over
+/// states.
+pub struct TorusSampler {
+    na: usize,
+    nb: usize,
+    /// `R(t_b)` and the phi shift `2 pi f_phi_L t_b` of each psi column.
+    columns: Vec<([[f64; 3]; 3], f64)>,
+    fft_a: std::sync::Arc<dyn rustfft::Fft<f64>>,
+    fft_b: std::sync::Arc<dyn rustfft::Fft<f64>>,
+}
+
+impl TorusSampler {
+    /// `na x nb` samples (each a power of two, at least 4) of `state`'s torus.
+    pub fn new(state: &SpinState, na: usize, nb: usize) -> Result<TorusSampler, ContentError> {
+        for (name, v) in [("n_phi", na), ("n_psi", nb)] {
+            if v < 4 || !v.is_power_of_two() {
+                return Err(ContentError::InvalidOption {
+                    name,
+                    value: v as f64,
+                    reason: "must be a power of two >= 4",
+                });
+            }
+        }
+        let f_phi = state.mean_phi_rate_rad_per_day(Convention::L) / TAU;
+        let p_psi = state.periods().psi_days;
+        let columns = (0..nb)
+            .map(|ib| {
+                let t_b = p_psi * ib as f64 / nb as f64;
+                (state.attitude(t_b).matrix, TAU * f_phi * t_b)
+            })
+            .collect();
+        let mut planner = FftPlanner::<f64>::new();
+        Ok(TorusSampler {
+            na,
+            nb,
+            columns,
+            fft_a: planner.plan_fft_forward(na),
+            fft_b: planner.plan_fft_forward(nb),
+        })
+    }
+
+    /// The magnitude coefficients `c_nm` (see the module docs) seen from the fixed inertial
+    /// `observer` and `sun`, or `None` if the flux vanishes somewhere. Index with [`Self::coef`].
+    pub fn coefficients(
+        &self,
+        observer: [f64; 3],
+        sun: [f64; 3],
+        flux: impl Fn([f64; 3], [f64; 3]) -> f64,
+    ) -> Option<Vec<Complex64>> {
+        let (na, nb) = (self.na, self.nb);
+        let mut data = vec![Complex64::new(0.0, 0.0); na * nb];
+        let mut sum = 0.0;
+        for (ib, (r, shift)) in self.columns.iter().enumerate() {
+            for ia in 0..na {
+                let a = TAU * ia as f64 / na as f64;
+                let o = mat_t_vec(r, rz_t_apply(a - shift, observer));
+                let s = mat_t_vec(r, rz_t_apply(a - shift, sun));
+                let v = flux(s, o);
+                if !(v.is_finite() && v > 0.0) {
+                    return None;
+                }
+                data[ia * nb + ib].re = v;
+                sum += v;
+            }
+        }
+        let mean = sum / (na * nb) as f64;
+        let norm = 1.0 / (na * nb) as f64;
+        for c in &mut data {
+            *c = Complex64::new(-2.5 * (c.re / mean).log10() * norm, 0.0);
+        }
+        for row in data.chunks_exact_mut(nb) {
+            self.fft_b.process(row);
+        }
+        let mut col = vec![Complex64::new(0.0, 0.0); na];
+        for ib in 0..nb {
+            for ia in 0..na {
+                col[ia] = data[ia * nb + ib];
+            }
+            self.fft_a.process(&mut col);
+            for ia in 0..na {
+                data[ia * nb + ib] = col[ia];
+            }
+        }
+        Some(data)
+    }
+
+    /// `c_nm` from [`Self::coefficients`]; zero beyond the grid's Nyquist index (`|n| >= n_phi/2`
+    /// or `|m| >= n_psi/2`, where coefficients alias). The line at `n f_phi_L + m f_psi > 0` is
+    /// `2 |c_nm| cos(2 pi f t + arg c_nm)`.
+    pub fn coef(&self, c: &[Complex64], n: i32, m: i32) -> Complex64 {
+        let (na, nb) = (self.na as i64, self.nb as i64);
+        let (n, m) = (i64::from(n), i64::from(m));
+        if n.abs() >= na / 2 || m.abs() >= nb / 2 {
+            return Complex64::new(0.0, 0.0);
+        }
+        c[(n.rem_euclid(na) * nb + m.rem_euclid(nb)) as usize]
+    }
+}

@@ -28,7 +28,10 @@ use nalgebra::{DMatrix, DVector};
 
 use super::FitData;
 use crate::lattice::{self, IBasis, IVec};
-use crate::spectra::{FreqGrid, LombScargleOptions, LsMethod, lomb_scargle};
+use crate::spectra::{
+    FreqGrid, LombScargleOptions, LsMethod, SumMethod, lomb_scargle, spectral_window,
+    window_sidelobes,
+};
 use crate::timeseries::TimeSeries;
 
 /// Most lines prewhitened.
@@ -122,11 +125,108 @@ fn fit_sinusoids(data: &FitData, freqs: &[f64]) -> Option<(Vec<f64>, Vec<f64>, f
     Some((resid, amps, chi2 / sw))
 }
 
-fn chi2_with(data: &FitData, freqs: &[f64]) -> f64 {
-    match fit_sinusoids(data, freqs) {
-        Some((_, _, v)) => v,
-        None => f64::INFINITY,
+/// Weighted chi-square of the best single sinusoid at `f` plus the zero points fitted to `resid`
+/// (the residuals of the lines so far): O(N), by centring the columns within each zero-point group
+/// (each fitted block, and the fixed blocks together) and solving the 2 x 2 normal equations.
+fn single_chi2(data: &FitData, resid: &[f64], f_cpd: f64) -> f64 {
+    let ng = data.offset_col.len() + 1;
+    let key = |i: usize| {
+        let g = data.group[i];
+        if data.fitted[g] { g } else { ng - 1 }
+    };
+    // Per group: sum w, w c, w s, w r.
+    let mut acc = vec![[0.0f64; 4]; ng];
+    let mut cs = Vec::with_capacity(data.len());
+    for i in 0..data.len() {
+        let (s, c) = (TAU * f_cpd * data.t[i]).sin_cos();
+        cs.push((c, s));
+        let w = data.w[i];
+        let a = &mut acc[key(i)];
+        a[0] += w;
+        a[1] += w * c;
+        a[2] += w * s;
+        a[3] += w * resid[i];
     }
+    let (mut scc, mut sss, mut scs, mut scr, mut ssr, mut srr) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    for i in 0..data.len() {
+        let a = &acc[key(i)];
+        let inv = if a[0] > 0.0 { 1.0 / a[0] } else { 0.0 };
+        let (c, s) = cs[i];
+        let (c, s, r) = (c - a[1] * inv, s - a[2] * inv, resid[i] - a[3] * inv);
+        let w = data.w[i];
+        scc += w * c * c;
+        sss += w * s * s;
+        scs += w * c * s;
+        scr += w * c * r;
+        ssr += w * s * r;
+        srr += w * r * r;
+    }
+    let det = scc * sss - scs * scs;
+    if !(det > 0.0) {
+        return srr;
+    }
+    let a = (sss * scr - scs * ssr) / det;
+    let b = (scc * ssr - scs * scr) / det;
+    srr - a * scr - b * ssr
+}
+
+/// Offsets (c/d) of the strong sidelobes of the data's spectral window, where a line's aliases lie
+/// (the daily aliases of nightly runs, the monthly ones of a campaign).
+fn alias_offsets(data: &FitData) -> Vec<f64> {
+    let span = data.span_days();
+    let fmax = ALIAS_WINDOW_MAX_CPD.max(4.0 / span);
+    let Ok(grid) = FreqGrid::from_range(0.0, fmax, 0.1 / span) else {
+        return Vec::new();
+    };
+    let Ok(series) = TimeSeries::new(data.t.clone(), vec![0.0; data.len()], None) else {
+        return Vec::new();
+    };
+    let Ok(w) = spectral_window(&series, &grid, SumMethod::Direct) else {
+        return Vec::new();
+    };
+    let power = w.power();
+    match window_sidelobes(&grid, &power) {
+        Ok(lobes) => lobes
+            .into_iter()
+            .filter(|&(o, p)| p >= ALIAS_MIN_REL_POWER && o > 1.5 / span)
+            .take(MAX_ALIASES)
+            .map(|(o, _)| o)
+            .collect(),
+        Err(_) => Vec::new(),
+    }
+}
+
+/// Window sidelobes searched for aliases up to this offset (c/d): the daily aliases +-1, +-2.
+const ALIAS_WINDOW_MAX_CPD: f64 = 2.5;
+/// A sidelobe is an alias worth testing when its power is at least this fraction of the main lobe.
+const ALIAS_MIN_REL_POWER: f64 = 0.25;
+/// Most alias offsets tested per line.
+const MAX_ALIASES: usize = 4;
+
+/// The frequency near `f0` (within `REFINE_STEPS` fine steps) that best fits `resid`, and its
+/// chi-square.
+fn refine_line(data: &FitData, resid: &[f64], f0: f64, step: f64) -> (f64, f64) {
+    let mut best = (f64::INFINITY, f0);
+    for i in -REFINE_STEPS..=REFINE_STEPS {
+        let f = f0 + i as f64 * step;
+        if f <= 0.0 {
+            continue;
+        }
+        let v = single_chi2(data, resid, f);
+        if v < best.0 {
+            best = (v, f);
+        }
+    }
+    // Parabolic vertex through the best step and its neighbours.
+    let (c0, f) = best;
+    let (cm, cp) = (single_chi2(data, resid, f - step), single_chi2(data, resid, f + step));
+    let den = cm - 2.0 * c0 + cp;
+    let f = if den > 0.0 {
+        f + 0.5 * step * (cm - cp) / den
+    } else {
+        f
+    };
+    (single_chi2(data, resid, f), f)
 }
 
 /// Prewhiten `data` between `fmin_cpd` and `fmax_cpd` (module docs).
@@ -144,6 +244,9 @@ pub fn prewhiten(data: &FitData, fmin_cpd: f64, fmax_cpd: f64) -> Vec<LineEstima
     let err: Option<Vec<f64>> = data
         .has_errors
         .then(|| data.w.iter().map(|w| 1.0 / w.sqrt()).collect());
+    let aliases = alias_offsets(data);
+    let step = res / (PREWHITEN_OVERSAMPLING * REFINE_STEPS as f64);
+    let in_range = |f: f64| f >= fmin_cpd && f <= fmax_cpd;
     let mut freqs: Vec<f64> = Vec::new();
     let mut resid = data.y.clone();
     let mut out: Vec<LineEstimate> = Vec::new();
@@ -162,21 +265,17 @@ pub fn prewhiten(data: &FitData, fmin_cpd: f64, fmax_cpd: f64) -> Vec<LineEstima
         else {
             break;
         };
-        // Local refinement of the new line's frequency in the joint fit.
+        // The peak and its aliases through the window's strong sidelobes: the one that fits best.
         let f0 = grid.freq_cpd(k);
-        let step = res / (PREWHITEN_OVERSAMPLING * REFINE_STEPS as f64);
-        let mut best = (f64::INFINITY, f0);
-        let mut trial = freqs.clone();
-        trial.push(f0);
-        for i in -REFINE_STEPS..=REFINE_STEPS {
-            let f = f0 + i as f64 * step;
-            if f <= 0.0 {
-                continue;
-            }
-            *trial.last_mut().expect("pushed") = f;
-            let v = chi2_with(data, &trial);
-            if v < best.0 {
-                best = (v, f);
+        let mut best = refine_line(data, &resid, f0, step);
+        for &o in &aliases {
+            for f in [f0 - o, f0 + o] {
+                if in_range(f) {
+                    let c = refine_line(data, &resid, f, step);
+                    if c.0 < best.0 {
+                        best = c;
+                    }
+                }
             }
         }
         if !best.0.is_finite() {
@@ -190,8 +289,7 @@ pub fn prewhiten(data: &FitData, fmin_cpd: f64, fmax_cpd: f64) -> Vec<LineEstima
         let a_new = *amps.last().expect("one per frequency");
         // Amplitude standard error of a sinusoid in white noise of this variance.
         let sigma_a = (2.0 * var / n as f64).sqrt();
-        let snr = a_new / sigma_a;
-        if snr < MIN_LINE_SNR {
+        if a_new / sigma_a < MIN_LINE_SNR {
             freqs.pop();
             break;
         }

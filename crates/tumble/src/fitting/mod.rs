@@ -393,6 +393,11 @@ impl FitData {
         &self.t
     }
 
+    /// Per block: the design column of its zero point (`None` when fixed or the reference).
+    pub(crate) fn offset_columns(&self) -> &[Option<usize>] {
+        &self.offset_col
+    }
+
     pub(crate) fn weights(&self) -> &[f64] {
         &self.w
     }

@@ -43,7 +43,8 @@ pub struct SearchOptions {
     /// Highest frequency searched, c/d (default `None`: the pseudo-Nyquist frequency of the
     /// data, [`FitData::auto_fmax_cpd`]).
     pub fmax_cpd: Option<f64>,
-    /// Number of periodogram peaks that seed the search (default 6).
+    /// Number of periodogram peaks that seed the search (default 3; the prewhitened lines seed it
+    /// too).
     pub seed_peaks: usize,
     /// Further base frequencies to try, c/d (e.g. published values).
     pub extra_seeds_cpd: Vec<f64>,
@@ -51,7 +52,7 @@ pub struct SearchOptions {
     pub max_candidates: usize,
     /// Half width of the scan box around each seed (default 1).
     pub box_half_width_resolutions: f64,
-    /// Step of the two-period scan (default 0.25).
+    /// Step of the two-period scan (default 0.5).
     pub box_step_resolutions: f64,
     /// Also scan the whole plane `fmin <= f1 < f2 <= global_fmax_cpd` (step `box_step`, at
     /// `search_order`), and refine its best local minima, so that a pair with no periodogram peak
@@ -69,11 +70,11 @@ impl Default for SearchOptions {
             single_max_order: 8,
             fmin_cpd: None,
             fmax_cpd: None,
-            seed_peaks: 6,
+            seed_peaks: 3,
             extra_seeds_cpd: Vec::new(),
             max_candidates: 10,
             box_half_width_resolutions: 1.0,
-            box_step_resolutions: 0.25,
+            box_step_resolutions: 0.5,
             global_scan: false,
             global_fmax_cpd: None,
         }

@@ -17,6 +17,15 @@
 //! ellipsoid cannot produce, are dropped; the rest are the same physical state whenever their
 //! mode, `P_phi_L` and `P_psi` agree (to [`SAME_READING_REL`]), and are merged.
 
+mod rank;
+
+pub use rank::{
+    CommonLines, HALF_LINE_SNR, INDISTINGUISHABLE_DCHI2, MisfitDetail, RankOptions,
+    SUPERLATTICE_PENALTY, state_misfit,
+};
+
+use rayon::prelude::*;
+
 use crate::fitting::{self, Analysis, FitData, FitError, SearchOptions};
 use crate::interpretation::{InterpretError, InterpretOptions, Reading, interpret};
 use crate::lattice::{self, IBasis, IVec};
@@ -35,6 +44,8 @@ pub struct AnalysisOptions {
     pub max_basis_coef: i64,
     /// Most readings returned in [`Report::readings_ranked`] (default 40).
     pub max_readings: usize,
+    /// The simulated-content ranking.
+    pub rank: RankOptions,
 }
 
 impl Default for AnalysisOptions {
@@ -43,7 +54,8 @@ impl Default for AnalysisOptions {
             search: SearchOptions::default(),
             interpret: InterpretOptions::default(),
             max_basis_coef: 2,
-            max_readings: 40,
+            max_readings: 400,
+            rank: RankOptions::default(),
         }
     }
 }
@@ -82,8 +94,14 @@ pub struct LatticeReport {
 pub struct RankedReading {
     /// 1 = best.
     pub rank: usize,
-    /// Lower is better (see the module docs).
+    /// Lower is better (see [`rank`](self)): the content misfit; comparable between readings with
+    /// the same `refined`.
     pub score: f64,
+    /// Whether the score compares phases on the full grid (the best readings), or amplitudes on
+    /// the coarse grid.
+    pub refined: bool,
+    /// Whether the reading is of an index-2 superlattice of the term lattice.
+    pub superlattice: bool,
     /// The basis read, in the fit's `(f1, f2)`, e.g. `"f1, f2 - 2 f1"` or `"f1/2, f2"`.
     pub basis: String,
     pub g1_cpd: f64,
@@ -121,10 +139,16 @@ pub fn analyze(
     let fit = fitting::analyze(data, &opts.search, progress)?;
     let mut notes = Vec::new();
     let (lattice, readings_ranked) = match fit.two.as_ref() {
-        Some(two) => readings_of(two, opts, &mut notes)?,
+        Some(two) => readings_of(data, &fit, two, opts, &mut notes)?,
         None => (None, Vec::new()),
     };
-    let indistinguishable_readings = readings_ranked.len().min(1);
+    let indistinguishable_readings = match readings_ranked.first() {
+        Some(best) => readings_ranked
+            .iter()
+            .filter(|r| r.refined && r.score - best.score < INDISTINGUISHABLE_DCHI2)
+            .count(),
+        None => 0,
+    };
     Ok(Report {
         fit,
         lattice,
@@ -180,6 +204,8 @@ fn basis_label(c: &Candidate) -> String {
 }
 
 fn readings_of(
+    data: &FitData,
+    fit: &Analysis,
     two: &fitting::Fit,
     opts: &AnalysisOptions,
     notes: &mut Vec<String>,
@@ -261,6 +287,8 @@ fn readings_of(
             out.push(RankedReading {
                 rank: 0,
                 score,
+                refined: false,
+                superlattice: c.scale != 1,
                 basis: label.clone(),
                 g1_cpd: fs[0],
                 g2_cpd: fs[1],
@@ -268,8 +296,52 @@ fn readings_of(
             });
         }
     }
+    // The data's scatter about the adopted fit puts every reading's misfit on one scale.
+    let noise_scale = if data.has_errors() {
+        two.reduced_chi2.max(1.0)
+    } else {
+        two.reduced_chi2
+    };
+    // Simplest first, then the content misfit of the simplest ones decides.
     out.sort_by(|a, b| a.score.total_cmp(&b.score));
     out.truncate(opts.max_readings);
+    let common = CommonLines::fit(
+        data,
+        reduced.g_cpd,
+        0.5 / data.span_days(),
+        fit.fmax_cpd,
+        noise_scale,
+    );
+    let penalty = if common.half_line_detected(HALF_LINE_SNR) {
+        0.0
+    } else {
+        SUPERLATTICE_PENALTY
+    };
+    let stage = |out: &mut [RankedReading], phases: bool| {
+        let misfits: Vec<Option<f64>> = out
+            .par_iter()
+            .map(|r| {
+                state_misfit(
+                    &common,
+                    r.reading.mode,
+                    r.reading.p_phi_l_days,
+                    r.reading.p_psi_days,
+                    &opts.rank,
+                    phases,
+                )
+                .map(|d| d.chi2)
+            })
+            .collect();
+        for (r, m) in out.iter_mut().zip(misfits) {
+            r.score = m.unwrap_or(f64::INFINITY) + if r.superlattice { penalty } else { 0.0 };
+            r.refined = phases;
+        }
+        out.sort_by(|a, b| a.score.total_cmp(&b.score));
+    };
+    // Coarse amplitudes for all, then phases on the full grid for the best.
+    stage(&mut out, false);
+    let k = opts.rank.refined_readings.min(out.len());
+    stage(&mut out[..k], true);
     for (i, r) in out.iter_mut().enumerate() {
         r.rank = i + 1;
     }
