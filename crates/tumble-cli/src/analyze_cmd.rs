@@ -10,7 +10,8 @@ use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
 use serde_json::{Value, json};
 use tumble::alcdef::{self, CombineOptions, ZeroPoint};
-use tumble::fitting::{Analysis, Fit, FitData, SearchOptions, analyze};
+use tumble::analysis::{AnalysisOptions, RankedReading, Report};
+use tumble::fitting::{Analysis, Fit, FitData, SearchOptions};
 use tumble::interpretation::{AxisRatioRange, BasisReading, InterpretOptions, interpret_bases};
 use tumble::spectra::{
     CleanOptions, FreqGrid, PeakOptions, SumMethod, clean, find_peaks, spectral_window,
@@ -385,17 +386,32 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
         global_fmax_cpd: args.global_fmax_per_hour.map(|f| 24.0 * f),
         ..SearchOptions::default()
     };
-    let bar = Bar::new("two-period search");
-    let analysis = analyze(&fit_data, &opts, &bar)?;
-    bar.finish();
-    let adopted = analysis.two.as_ref().unwrap_or(&analysis.single);
-
-    // Interpretations of the best two-period fit.
     let axis_ratios = AxisRatioRange {
         b_over_a: [args.b_over_a[0], args.b_over_a[1]],
         c_over_a: [args.c_over_a[0], args.c_over_a[1]],
     };
     let nominal = args.semi_axes_km.as_ref().map(|v| [v[0], v[1], v[2]]);
+    let analysis_opts = AnalysisOptions {
+        search: opts,
+        interpret: InterpretOptions {
+            axis_ratios,
+            nominal_semi_axes_km: nominal,
+            ..InterpretOptions::default()
+        },
+        ..AnalysisOptions::default()
+    };
+    // The options are checked before any work (an invalid range fails here, not after the fit).
+    analysis_opts.validate()?;
+    let bar = Bar::new("two-period search");
+    let report: Report = tumble::analysis::analyze(&fit_data, &analysis_opts, &bar)?;
+    bar.finish();
+    for n in &report.notes {
+        eprintln!("note: {n}");
+    }
+    let analysis = &report.fit;
+    let adopted = analysis.two.as_ref().unwrap_or(&analysis.single);
+
+    // Interpretations of the best two-period fit.
     let readings: Vec<BasisReading> = match &analysis.two {
         Some(two) => readings_of_lattice(two, analysis.fmin_cpd, axis_ratios, nominal)?,
         None => Vec::new(),
@@ -431,7 +447,7 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
     )?;
 
     let out = |name: &str| args.out.join(name);
-    write_outputs(&loaded, &fit_data, &analysis, &readings, &cl, t0, &out)?;
+    write_outputs(&loaded, &fit_data, analysis, &readings, &cl, t0, &out)?;
 
     let best_two_bic = analysis.candidates.first().map_or(f64::NAN, |c| c.fit.bic);
     let single_best_bic = analysis.single.bic;
@@ -441,7 +457,7 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
         "n_points": fit_data.len(),
         "span_days": fit_data.span_days(),
         "blocks": loaded.blocks_json,
-        "notes": loaded.notes,
+        "notes": loaded.notes.iter().chain(&report.notes).collect::<Vec<_>>(),
         "single_period_hours": 24.0 * analysis.single.period_days(0),
         "single_period_sigma_hours": 24.0 * analysis.single.sigma_freqs_cpd[0]
             / (analysis.single.freqs_cpd[0] * analysis.single.freqs_cpd[0]),
@@ -462,6 +478,21 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
             v
         }).collect::<Vec<_>>(),
         "interpretations": readings.iter().map(reading_json).collect::<Vec<_>>(),
+        "readings_ranked": report.readings_ranked.iter().map(ranked_json).collect::<Vec<_>>(),
+        "indistinguishable_readings": report.indistinguishable_readings,
+        "lattice": report.lattice.as_ref().map(|l| json!({
+            "basis_fit_coordinates": l.basis,
+            "g1_per_hour": per_hour(l.g_cpd[0]),
+            "g2_per_hour": per_hour(l.g_cpd[1]),
+            "index": l.index,
+            "terms": l.terms.iter().map(|(c, a)| json!({"j": c[0], "k": c[1], "amplitude_mag": a})).collect::<Vec<_>>(),
+        })),
+        "lines": analysis.lines.iter().map(|l| json!({
+            "freq_per_hour": per_hour(l.freq_cpd),
+            "amplitude_mag": l.amplitude_mag,
+            "sigma_freq_per_hour": per_hour(l.sigma_freq_cpd),
+            "snr": l.snr,
+        })).collect::<Vec<_>>(),
         "spectrum_peaks_per_hour": peaks.iter().map(|p| {
             let mut v = json!({"freq_per_hour": per_hour(p.freq_cpd), "period_hours": 24.0 / p.freq_cpd, "snr": p.snr, "power": p.power});
             if let Some(a) = &p.alias_of {
@@ -499,7 +530,7 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
         }));
     }
     summary["competing_candidates_readings"] = json!(competing);
-    if let Some(published) = published_comparison(args, &fit_data, &analysis)? {
+    if let Some(published) = published_comparison(args, &fit_data, analysis)? {
         summary["published"] = published;
     }
     write_atomic(
@@ -509,13 +540,13 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
     let text = serde_json::to_string_pretty(&summary)?;
     write_atomic(&out("summary.json"), text.as_bytes())?;
     let html = report_html(
-        args, &loaded, &fit_data, &analysis, &readings, &peaks, &summary,
+        args, &loaded, &fit_data, analysis, &readings, &peaks, &summary,
     );
     write_atomic(&out("report.html"), html.as_bytes())?;
     if args.json {
         outln!("{text}");
     } else {
-        print_summary(&analysis, &readings);
+        print_summary(analysis, &report);
         outln!(
             "wrote {} (report.html, summary.json, plots and tables)",
             args.out.display()
@@ -586,7 +617,7 @@ fn published_comparison(args: &AnalyzeArgs, data: &FitData, a: &Analysis) -> Res
     Ok((!out.is_empty()).then_some(Value::Object(out)))
 }
 
-fn print_summary(a: &Analysis, readings: &[BasisReading]) {
+fn print_summary(a: &Analysis, report: &Report) {
     outln!(
         "best single period: {:.5} h (order {}, BIC {:.1})",
         24.0 * a.single.period_days(0),
@@ -616,13 +647,34 @@ fn print_summary(a: &Analysis, readings: &[BasisReading]) {
         }
         None => outln!("no two-period fit could be made"),
     }
-    let admissible = readings.iter().filter(|r| r.reading.admissible).count();
-    if !readings.is_empty() {
-        outln!(
-            "{admissible} of {} physical readings admissible",
-            readings.len()
-        );
+    if a.single_period_rejected {
+        for r in report.readings_ranked.iter().filter(|r| r.refined).take(3) {
+            outln!(
+                "reading {} (misfit {:.1}): {}",
+                r.rank,
+                r.score,
+                r.reading.description
+            );
+        }
+        if report.indistinguishable_readings > 1 {
+            outln!(
+                "{} readings are within {} of the best misfit: the data do not tell them apart",
+                report.indistinguishable_readings,
+                tumble::analysis::INDISTINGUISHABLE_DCHI2
+            );
+        }
     }
+}
+
+fn ranked_json(r: &RankedReading) -> Value {
+    let mut v = serde_json::to_value(r).unwrap_or(Value::Null);
+    if let Some(o) = v.as_object_mut() {
+        o.remove("g1_cpd");
+        o.remove("g2_cpd");
+        o.insert("g1_per_hour".into(), json!(per_hour(r.g1_cpd)));
+        o.insert("g2_per_hour".into(), json!(per_hour(r.g2_cpd)));
+    }
+    v
 }
 
 fn write_outputs(

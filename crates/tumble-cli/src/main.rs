@@ -33,6 +33,7 @@ mod identify_cmd;
 mod observe_cmd;
 mod plot;
 mod progress_bar;
+mod recovery_cmd;
 mod reproduce_cmd;
 mod scenario;
 mod simulate_cmd;
@@ -41,6 +42,7 @@ mod spin;
 use analyze_cmd::{AnalyzeArgs, run_analyze};
 use identify_cmd::{IdentifyArgs, run_identify};
 use observe_cmd::{ObserveArgs, run_observe};
+use recovery_cmd::{RecoveryArgs, run_recovery};
 use reproduce_cmd::{ReproduceArgs, run_reproduce};
 use simulate_cmd::{SimulateArgs, run_simulate};
 use spectrum_cmd::{SpectrumArgs, run_spectrum};
@@ -72,6 +74,9 @@ enum Command {
     /// Analyze a lightcurve (ALCDEF or CSV): one- and two-period Fourier fits, spectra, and the
     /// physical readings of the two base frequencies; report.html, plots, summary.json.
     Analyze(AnalyzeArgs),
+    /// Injection and recovery: random tumblers and principal-axis controls, observed as observers
+    /// do, analysed blind, scored against the truth (cases.csv, summary.md, recovery curves).
+    Recovery(RecoveryArgs),
     /// Apply an observing run (nightly windows, random losses, Gaussian noise) to a lightcurve CSV.
     Observe(ObserveArgs),
     /// The four rotation states of the paper's Table 1, solved from their L-convention periods.
@@ -93,6 +98,7 @@ fn main() -> ExitCode {
         Command::Spectrum(args) => run_spectrum(&args),
         Command::Analyze(args) => run_analyze(&args),
         Command::Simulate(args) => run_simulate(&args),
+        Command::Recovery(args) => run_recovery(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -5,7 +5,11 @@ fn main() {
     let cases: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(20);
     let seed: u64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1);
     let first: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(0);
-    let opts = RecoveryOptions { cases, seed, ..Default::default() };
+    let opts = RecoveryOptions {
+        cases,
+        seed,
+        ..Default::default()
+    };
     let t0 = Instant::now();
     let mut res = Vec::new();
     for i in first..first + cases {
@@ -20,10 +24,34 @@ fn main() {
         let r = run_case(&opts, c);
         let t_all = t3.elapsed().as_secs_f64();
         let c = &r.case;
-        println!("{:3} {:8} {:10} {:?} x={:.2} b={:.2} c={:.2} asp={:5.1} ph={:4.1} {:?} n={:.3} Pl={:.4} Ps={:.4} N={} snr={:.1} rej={} dB={:.1} lat={:?}/{:?} rank={:?} nr={} t=({:.2},{:.2},{:.2}) err={:?}",
-            c.index, c.pattern.name(), c.photometry.name(), c.mode, c.x, c.b_over_a, c.c_over_a, c.aspect_deg, c.phase_deg, c.law, c.noise_mag,
-            c.p_phi_l_days, c.p_psi_days, r.n_points, r.weakest_needed_snr, r.single_period_rejected, r.delta_bic.unwrap_or(f64::NAN),
-            r.lattice_from_fit, r.lattice_from_terms, r.true_reading_rank, r.readings, t_obs, t_truth, t_all, r.error);
+        println!(
+            "{:3} {:8} {:10} {:?} x={:.2} b={:.2} c={:.2} asp={:5.1} ph={:4.1} {:?} n={:.3} Pl={:.4} Ps={:.4} N={} snr={:.1} rej={} dB={:.1} lat={:?}/{:?} rank={:?} nr={} t=({:.2},{:.2},{:.2}) err={:?}",
+            c.index,
+            c.pattern.name(),
+            c.photometry.name(),
+            c.mode,
+            c.x,
+            c.b_over_a,
+            c.c_over_a,
+            c.aspect_deg,
+            c.phase_deg,
+            c.law,
+            c.noise_mag,
+            c.p_phi_l_days,
+            c.p_psi_days,
+            r.n_points,
+            r.weakest_needed_snr,
+            r.single_period_rejected,
+            r.delta_bic.unwrap_or(f64::NAN),
+            r.lattice_from_fit,
+            r.lattice_from_terms,
+            r.true_reading_rank,
+            r.readings,
+            t_obs,
+            t_truth,
+            t_all,
+            r.error
+        );
         res.push(r);
     }
     eprintln!("{} cases in {:.1} s", cases, t0.elapsed().as_secs_f64());

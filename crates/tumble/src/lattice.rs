@@ -50,11 +50,7 @@ pub fn det(b: &IBasis) -> i64 {
 /// dimensions. Returned in Hermite normal form: `b1 = (g1, y)`, `b2 = (0, g2)` with `g1, g2 > 0`
 /// and `0 <= y < g2`, so the lattice's index in `Z^2` is `g1 g2`.
 pub fn span_basis(vectors: &[IVec]) -> Option<IBasis> {
-    let mut rows: Vec<IVec> = vectors
-        .iter()
-        .copied()
-        .filter(|v| *v != [0, 0])
-        .collect();
+    let mut rows: Vec<IVec> = vectors.iter().copied().filter(|v| *v != [0, 0]).collect();
     // First coordinate: Euclid across rows until one row holds the gcd.
     loop {
         let nonzero: Vec<usize> = (0..rows.len()).filter(|&i| rows[i][0] != 0).collect();

@@ -1290,6 +1290,7 @@ fn bad_input_gives_typed_errors() {
         },
         SearchOptions {
             fmin_cpd: Some(60.0),
+            fmax_cpd: Some(50.0),
             ..SearchOptions::default()
         },
         SearchOptions {
@@ -1441,7 +1442,7 @@ fn red_noise_factor_restores_honest_errors() {
 
 /// The global scan finds a pair that no seed points to: the same tumbler as
 /// `analyze_two_period_tumbler`, but the only seed is a base far from both frequencies
-/// (`seed_peaks = 0`, one extra seed at 1 c/d), so the seeded search alone cannot reach the truth
+/// (`seed_peaks = 0`, one extra seed at 1 c/d, no line seeds), so the seeded search alone cannot reach the truth
 /// and the global scan up to 4 c/d must.
 #[test]
 fn global_scan_finds_an_unseeded_pair() {
@@ -1463,6 +1464,7 @@ fn global_scan_finds_an_unseeded_pair() {
     let seeded = SearchOptions {
         seed_peaks: 0,
         extra_seeds_cpd: vec![1.0],
+        line_seeds: false,
         ..SearchOptions::default()
     };
     let a = analyze(&data, &seeded, &NoProgress).unwrap();

@@ -123,19 +123,30 @@ pub struct Report {
     pub notes: Vec<String>,
 }
 
+impl AnalysisOptions {
+    /// Check every option before any work is done.
+    pub fn validate(&self) -> Result<(), AnalysisError> {
+        if !(1..=6).contains(&self.max_basis_coef) {
+            return Err(AnalysisError::InvalidOption {
+                name: "max_basis_coef",
+                value: self.max_basis_coef as f64,
+                reason: "must be in 1..=6",
+            });
+        }
+        self.search.validate()?;
+        // An empty or invalid shape range fails now, not after the fit.
+        interpret(1.0, 2.0, &[], &self.interpret)?;
+        Ok(())
+    }
+}
+
 /// The blind analysis of `data` (module docs).
 pub fn analyze(
     data: &FitData,
     opts: &AnalysisOptions,
     progress: &dyn Progress,
 ) -> Result<Report, AnalysisError> {
-    if !(1..=6).contains(&opts.max_basis_coef) {
-        return Err(AnalysisError::InvalidOption {
-            name: "max_basis_coef",
-            value: opts.max_basis_coef as f64,
-            reason: "must be in 1..=6",
-        });
-    }
+    opts.validate()?;
     let fit = fitting::analyze(data, &opts.search, progress)?;
     let mut notes = Vec::new();
     let (lattice, readings_ranked) = match fit.two.as_ref() {
@@ -228,7 +239,9 @@ fn readings_of(
     let lattice_terms = sig
         .iter()
         .zip(&terms)
-        .filter_map(|(t, &v)| lattice::coefficients(&reduced.basis, v).map(|c| (c, t.amplitude_mag)))
+        .filter_map(|(t, &v)| {
+            lattice::coefficients(&reduced.basis, v).map(|c| (c, t.amplitude_mag))
+        })
         .collect();
     let report = LatticeReport {
         basis: reduced.basis,
@@ -263,7 +276,9 @@ fn readings_of(
         for (t, tf) in terms.iter().zip(&sig) {
             let tt = [c.scale * t[0], c.scale * t[1]];
             match lattice::coefficients(&c.basis, tt) {
-                Some(v) if v[0].abs() <= i64::from(i32::MAX) && v[1].abs() <= i64::from(i32::MAX) => {
+                Some(v)
+                    if v[0].abs() <= i64::from(i32::MAX) && v[1].abs() <= i64::from(i32::MAX) =>
+                {
                     mapped.push((v[0] as i32, v[1] as i32));
                     amps.push(tf.amplitude_mag);
                 }

@@ -263,6 +263,11 @@ fn data_amplitudes(
     (amps, complex)
 }
 
+/// One common line under a reading: `(n_L, m_L)` (`None`: not on the reading's allowed lattice
+/// or beyond its coefficients), frequency (c/d), data amplitude and its error, model amplitude
+/// (after the scale), mag.
+pub type LineComparison = (Option<(i32, i32)>, f64, f64, f64, f64);
+
 /// The best match of a state's predicted lines to the data (see [`state_misfit`]).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct MisfitDetail {
@@ -273,9 +278,8 @@ pub struct MisfitDetail {
     pub phase_deg: f64,
     pub sun_position_angle_deg: f64,
     pub scale: f64,
-    /// Per common line: `(n_L, m_L)` under the reading (`None`: not on its allowed lattice or
-    /// beyond its coefficients), frequency (c/d), data amplitude and error, model amplitude, mag.
-    pub lines: Vec<(Option<(i32, i32)>, f64, f64, f64, f64)>,
+    /// Per common line (see [`LineComparison`]).
+    pub lines: Vec<LineComparison>,
 }
 
 /// Nuisance parameters of a prediction: `b/a`, `c/b`, aspect, phase and Sun position angle (deg).
@@ -297,7 +301,12 @@ fn labels(mode: Mode, f_phi_l: f64, f_psi: f64, freqs: &[f64]) -> Vec<Option<(i3
         .iter()
         .map(|&f| {
             let tol = 1e-7 * f.abs().max(f_phi_l).max(f_psi);
-            let (c, _) = lattice::nearest_combination(f, [f_phi_l, f_psi], LABEL_MAX_N.max(LABEL_MAX_M), tol)?;
+            let (c, _) = lattice::nearest_combination(
+                f,
+                [f_phi_l, f_psi],
+                LABEL_MAX_N.max(LABEL_MAX_M),
+                tol,
+            )?;
             let [n, m]: IVec = c;
             if n.abs() > LABEL_MAX_N || m.abs() > LABEL_MAX_M {
                 return None;

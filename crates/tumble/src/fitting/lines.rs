@@ -110,15 +110,17 @@ fn fit_sinusoids(data: &FitData, freqs: &[f64]) -> Option<(Vec<f64>, Vec<f64>, f
         }
     }
     let coef = ata.cholesky()?.solve(&aty);
-    let mut resid = vec![0.0; n];
     let (mut chi2, mut sw) = (0.0, 0.0);
-    for i in 0..n {
-        fill(i, &mut row);
-        let m: f64 = row.iter().zip(coef.iter()).map(|(a, c)| a * c).sum();
-        resid[i] = data.y[i] - m;
-        chi2 += data.w[i] * resid[i] * resid[i];
-        sw += data.w[i];
-    }
+    let resid: Vec<f64> = (0..n)
+        .map(|i| {
+            fill(i, &mut row);
+            let m: f64 = row.iter().zip(coef.iter()).map(|(a, c)| a * c).sum();
+            let r = data.y[i] - m;
+            chi2 += data.w[i] * r * r;
+            sw += data.w[i];
+            r
+        })
+        .collect();
     let amps = (0..freqs.len())
         .map(|k| coef[n_off + 2 * k].hypot(coef[n_off + 2 * k + 1]))
         .collect();
@@ -162,7 +164,7 @@ fn single_chi2(data: &FitData, resid: &[f64], f_cpd: f64) -> f64 {
         srr += w * r * r;
     }
     let det = scc * sss - scs * scs;
-    if !(det > 0.0) {
+    if det.is_nan() || det <= 0.0 {
         return srr;
     }
     let a = (sss * scr - scs * ssr) / det;
@@ -219,7 +221,10 @@ fn refine_line(data: &FitData, resid: &[f64], f0: f64, step: f64) -> (f64, f64) 
     }
     // Parabolic vertex through the best step and its neighbours.
     let (c0, f) = best;
-    let (cm, cp) = (single_chi2(data, resid, f - step), single_chi2(data, resid, f + step));
+    let (cm, cp) = (
+        single_chi2(data, resid, f - step),
+        single_chi2(data, resid, f + step),
+    );
     let den = cm - 2.0 * c0 + cp;
     let f = if den > 0.0 {
         f + 0.5 * step * (cm - cp) / den
@@ -369,12 +374,15 @@ pub fn relation_lattices(
                         basis,
                         f_scaled,
                         &[[d, 0], [0, d]],
-                        &[lines[a].amplitude_mag.powi(2), lines[b].amplitude_mag.powi(2)],
+                        &[
+                            lines[a].amplitude_mag.powi(2),
+                            lines[b].amplitude_mag.powi(2),
+                        ],
                     ) else {
                         continue;
                     };
                     let g = red.g_cpd;
-                    if !(g[0] > 0.0) || (g[1] - g[0]).abs() < 0.5 * res {
+                    if g[0].is_nan() || g[0] <= 0.0 || (g[1] - g[0]).abs() < 0.5 * res {
                         continue;
                     }
                     let mut score = 0.0;

@@ -368,14 +368,21 @@ impl FitData {
 
     /// The default highest frequency of a search: the pseudo-Nyquist frequency
     /// `1/(2 typical cadence)` (uneven sampling carries information beyond it, but a lightcurve
-    /// sampled at that cadence does not resolve a line above it within a night), at least
+    /// sampled at that cadence does not resolve a line above it within a night); for a series
+    /// longer than [`SINGLE_NIGHT_MAX_SPAN_DAYS`] at most [`MULTI_NIGHT_FMAX_CPD`]; and at least
     /// [`AUTO_FMAX_MIN_RESOLUTIONS`] resolution elements `1/T`.
     pub fn auto_fmax_cpd(&self) -> f64 {
         let floor = AUTO_FMAX_MIN_RESOLUTIONS / self.span_days;
-        match self.typical_cadence_days() {
-            Some(dt) => (0.5 / dt).max(floor),
+        let nyquist = match self.typical_cadence_days() {
+            Some(dt) => 0.5 / dt,
             None => floor,
-        }
+        };
+        let cap = if self.span_days > SINGLE_NIGHT_MAX_SPAN_DAYS {
+            MULTI_NIGHT_FMAX_CPD
+        } else {
+            f64::INFINITY
+        };
+        nyquist.min(cap).max(floor)
     }
 
     /// Number of fitted zero points.
@@ -420,6 +427,16 @@ impl FitData {
 /// The automatic highest frequency is at least this many resolution elements `1/T` (sparse data
 /// with one point per night would otherwise get a range below its own resolution).
 pub const AUTO_FMAX_MIN_RESOLUTIONS: f64 = 20.0;
+
+/// A series up to this long is one night's run, searched up to its pseudo-Nyquist frequency
+/// (fast rotators: 2008 TC3 spun in 97 s).
+pub const SINGLE_NIGHT_MAX_SPAN_DAYS: f64 = 1.5;
+
+/// Default upper end of the search for a series of several nights, c/d: a double-peaked
+/// lightcurve with a period down to 29 min. A faster rotator is resolved within one night, while
+/// the pseudo-Nyquist range of multi-night photometry holds sampling artefacts (the Ceres ALCDEF
+/// file has a strong one at 375 c/d, where a 3.8-min "period" would otherwise win).
+pub const MULTI_NIGHT_FMAX_CPD: f64 = 100.0;
 
 /// Fewest bins a bin size of [`Fit::red_noise_beta`] must have: the RMS of 8 bin means is known
 /// to about 25%, enough for a factor that only inflates errors.

@@ -16,8 +16,8 @@
 
 use rayon::prelude::*;
 
-use super::model::{self, Layout, min_combination_cpd, terms};
 use super::lines::{self, LineEstimate, RelationLattice};
+use super::model::{self, Layout, min_combination_cpd, terms};
 use super::{Fit, FitData, FitError, fit};
 use crate::progress::Progress;
 use crate::spectra::{
@@ -54,12 +54,14 @@ pub struct SearchOptions {
     pub box_half_width_resolutions: f64,
     /// Step of the two-period scan (default 0.5).
     pub box_step_resolutions: f64,
-    /// Also scan the whole plane `fmin <= f1 < f2 <= global_fmax_cpd` (step `box_step`, at
+    /// Also scan the whole plane `fmin <= f1 < f2 <= global_fmax_cpd` (step `0.25/T`, at
     /// `search_order`), and refine its best local minima, so that a pair with no periodogram peak
     /// near it is not missed. Default off (the cost grows as the square of the range).
     pub global_scan: bool,
     /// Upper end of the global scan, c/d (default: the highest base candidate).
     pub global_fmax_cpd: Option<f64>,
+    /// Seed two-period fits from the integer relations of the prewhitened lines (default true).
+    pub line_seeds: bool,
 }
 
 impl Default for SearchOptions {
@@ -77,12 +79,14 @@ impl Default for SearchOptions {
             box_step_resolutions: 0.5,
             global_scan: false,
             global_fmax_cpd: None,
+            line_seeds: true,
         }
     }
 }
 
 impl SearchOptions {
-    fn validate(&self) -> Result<(), FitError> {
+    /// Check every option (done by [`analyze`] before any work).
+    pub fn validate(&self) -> Result<(), FitError> {
         let bad = |name, value: f64, reason| {
             Err(FitError::InvalidParameter {
                 name,
@@ -395,9 +399,12 @@ pub fn analyze(
         .collect();
     // Seeds from the relations of the prewhitened lines: straight to Levenberg-Marquardt (the
     // relation fixes each base to a fraction of 1/T).
-    let found_lines = lines::prewhiten(data, fmin_base, fmax_cpd);
-    let relations =
-        lines::relation_lattices(&found_lines, span, fmax_cpd, RELATION_CANDIDATES);
+    let found_lines = if opts.line_seeds {
+        lines::prewhiten(data, fmin_base, fmax_cpd)
+    } else {
+        Vec::new()
+    };
+    let relations = lines::relation_lattices(&found_lines, span, fmax_cpd, RELATION_CANDIDATES);
     let relation_seeds: Vec<[f64; 2]> = relations
         .iter()
         .filter_map(|r| searchable_basis(r.g_cpd, fmin_base, min_comb, opts.order))
@@ -511,6 +518,9 @@ fn searchable_basis(g: [f64; 2], fmin: f64, min_comb: f64, order: usize) -> Opti
 
 /// Most grid points a global scan may evaluate (about a minute of work for 300 points).
 pub const GLOBAL_SCAN_MAX_EVALUATIONS: usize = 2_000_000;
+/// Step of the global scan, in `1/T`: a chi-square minimum of the two-period series is about
+/// `1/T` wide in each frequency, so four steps per width find every one.
+const GLOBAL_STEP_RESOLUTIONS: f64 = 0.25;
 /// Local minima of the global scan refined by Levenberg-Marquardt.
 const GLOBAL_MINIMA: usize = 20;
 
@@ -524,14 +534,14 @@ fn global_minima(
     res: f64,
     min_comb: f64,
 ) -> Result<(Vec<[f64; 2]>, usize), FitError> {
-    let step = opts.box_step_resolutions * res;
+    let step = GLOBAL_STEP_RESOLUTIONS * res;
     let n = ((fmax - fmin) / step).floor() as usize + 1;
     let evaluations = n * n.saturating_sub(1) / 2;
     if fmax <= fmin || evaluations > GLOBAL_SCAN_MAX_EVALUATIONS {
         return Err(FitError::InvalidParameter {
             name: "global_fmax_cpd",
             value: fmax,
-            reason: "the global scan would need no or too many grid points (at most GLOBAL_SCAN_MAX_EVALUATIONS): narrow the range or widen box_step_resolutions",
+            reason: "the global scan would need no or too many grid points (at most GLOBAL_SCAN_MAX_EVALUATIONS): narrow the range",
         });
     }
     let f = |i: usize| fmin + i as f64 * step;

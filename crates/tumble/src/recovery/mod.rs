@@ -52,7 +52,7 @@
 
 mod summary;
 
-pub use summary::{Bin, PatternSummary, Rate, SnrCurve, Summary, summarize};
+pub use summary::{Bin, PatternSummary, Rate, SnrCurve, Summary, snr_curve, summarize};
 
 use std::f64::consts::PI;
 
@@ -353,8 +353,8 @@ pub fn draw_case(opts: &RecoveryOptions, index: usize) -> Case {
     let mut rng = Pcg64Mcg::seed_from_u64(splitmix(
         opts.seed ^ splitmix(index as u64 ^ 0xC0FF_EE00_D15E_A5E5),
     ));
-    let pattern = opts.patterns[(rng.random::<f64>() * opts.patterns.len() as f64) as usize
-        % opts.patterns.len()];
+    let pattern = opts.patterns
+        [(rng.random::<f64>() * opts.patterns.len() as f64) as usize % opts.patterns.len()];
     let control = rng.random::<f64>() < opts.control_fraction;
     let photometry = match pattern {
         Pattern::Night => Photometry::Calibrated,
@@ -593,8 +593,8 @@ pub fn truth(case: &Case, obs: &Observation) -> Result<Truth, String> {
                 geometry: &geometry,
                 law: &law,
             };
-            let lc =
-                render(&scene, &times, RenderPath::Exact, &NoProgress).map_err(|e| e.to_string())?;
+            let lc = render(&scene, &times, RenderPath::Exact, &NoProgress)
+                .map_err(|e| e.to_string())?;
             (1..=12)
                 .map(|h| {
                     let (mut c, mut s) = (0.0, 0.0);
@@ -760,7 +760,9 @@ pub fn lattice_match(
         1 => LatticeMatch::True,
         2 => {
             let allowed = allowed_basis(mode);
-            if b.iter().all(|v| lattice::coefficients(&allowed, *v).is_some()) {
+            if b.iter()
+                .all(|v| lattice::coefficients(&allowed, *v).is_some())
+            {
                 LatticeMatch::Allowed
             } else {
                 LatticeMatch::None
@@ -881,7 +883,10 @@ fn rel(a: f64, b: f64) -> f64 {
 }
 
 /// Run the harness: every case in parallel, results in case order.
-pub fn run(opts: &RecoveryOptions, progress: &dyn Progress) -> Result<Vec<CaseResult>, RecoveryError> {
+pub fn run(
+    opts: &RecoveryOptions,
+    progress: &dyn Progress,
+) -> Result<Vec<CaseResult>, RecoveryError> {
     if opts.cases == 0 {
         return Err(RecoveryError::InvalidOption {
             name: "cases",

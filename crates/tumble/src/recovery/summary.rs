@@ -51,7 +51,10 @@ impl Rate {
         }
     }
 
-    fn count<'a>(cases: impl Iterator<Item = &'a CaseResult>, pred: impl Fn(&CaseResult) -> bool) -> Rate {
+    fn count<'a>(
+        cases: impl Iterator<Item = &'a CaseResult>,
+        pred: impl Fn(&CaseResult) -> bool,
+    ) -> Rate {
         let (mut k, mut n) = (0, 0);
         for c in cases {
             n += 1;
@@ -127,11 +130,7 @@ pub struct Summary {
     pub by_span_days: Vec<Bin>,
 }
 
-fn bin_of<'a>(
-    cases: &[&'a CaseResult],
-    edges: &[f64],
-    value: impl Fn(&CaseResult) -> f64,
-) -> Vec<Bin> {
+fn bin_of(cases: &[&CaseResult], edges: &[f64], value: impl Fn(&CaseResult) -> f64) -> Vec<Bin> {
     edges
         .windows(2)
         .map(|w| {
@@ -248,8 +247,16 @@ pub fn snr_curve(cases: &[&CaseResult]) -> Option<SnrCurve> {
 const SNR_EDGES: [f64; 9] = [0.0, 1.0, 2.0, 3.0, 5.0, 10.0, 20.0, 50.0, f64::INFINITY];
 
 fn group(pattern: &str, photometry: &str, cases: &[&CaseResult]) -> PatternSummary {
-    let ok: Vec<&CaseResult> = cases.iter().copied().filter(|c| c.error.is_none()).collect();
-    let tumblers: Vec<&CaseResult> = ok.iter().copied().filter(|c| !c.case.is_control()).collect();
+    let ok: Vec<&CaseResult> = cases
+        .iter()
+        .copied()
+        .filter(|c| c.error.is_none())
+        .collect();
+    let tumblers: Vec<&CaseResult> = ok
+        .iter()
+        .copied()
+        .filter(|c| !c.case.is_control())
+        .collect();
     let controls: Vec<&CaseResult> = ok.iter().copied().filter(|c| c.case.is_control()).collect();
     let strong: Vec<&CaseResult> = tumblers
         .iter()
@@ -296,7 +303,9 @@ pub fn summarize(results: &[CaseResult]) -> Summary {
     let strong: Vec<&CaseResult> = all
         .iter()
         .copied()
-        .filter(|c| c.error.is_none() && !c.case.is_control() && c.weakest_needed_snr >= HEADLINE_SNR)
+        .filter(|c| {
+            c.error.is_none() && !c.case.is_control() && c.weakest_needed_snr >= HEADLINE_SNR
+        })
         .collect();
     Summary {
         cases: results.len(),
@@ -305,9 +314,13 @@ pub fn summarize(results: &[CaseResult]) -> Summary {
         by_pattern,
         by_noise_mag: bin_of(&strong, &[0.005, 0.01, 0.02, 0.0501], |c| c.case.noise_mag),
         by_x: bin_of(&strong, &[0.0, 0.2, 0.4, 0.6, 0.8, 1.0], |c| c.case.x),
-        by_aspect_deg: bin_of(&strong, &[0.0, 30.0, 60.0, 90.0, 120.0, 150.0, 180.01], |c| {
-            c.case.aspect_deg
+        by_aspect_deg: bin_of(
+            &strong,
+            &[0.0, 30.0, 60.0, 90.0, 120.0, 150.0, 180.01],
+            |c| c.case.aspect_deg,
+        ),
+        by_span_days: bin_of(&strong, &[0.0, 1.0, 10.0, 50.0, 200.0], |c| {
+            c.case.span_days()
         }),
-        by_span_days: bin_of(&strong, &[0.0, 1.0, 10.0, 50.0, 200.0], |c| c.case.span_days()),
     }
 }
