@@ -49,7 +49,7 @@ fn whole(t: &[f64], m: &[f64], e: &[f64]) -> usize {
     let cl = clean(
         &series,
         &CleanOptions {
-            fmax_cpd: Some(48.0),
+            fmax_cpd: 48.0,
             ..CleanOptions::default()
         },
         &NoProgress,
