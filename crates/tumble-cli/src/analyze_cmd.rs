@@ -464,7 +464,10 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
         "single_period_doubled_from_monomodal": analysis.single_monomodal.is_some(),
         "single": fit_json(&analysis.single, single_best_bic),
         "single_candidates": analysis.single_candidates.iter().map(|f| fit_json(f, single_best_bic)).collect::<Vec<_>>(),
-        "single_period_rejected": analysis.single_period_rejected,
+        "single_period_rejected": report.single_period_rejected,
+        "verdict": report.verdict,
+        "two_period_preferred_by_bic": analysis.single_period_rejected,
+        "trend_delta_bic": report.trend_delta_bic,
         "delta_bic_single_minus_two": analysis.delta_bic,
         "bic_threshold": tumble::tolerances::FIT_BIC_STRONG_EVIDENCE,
         "fmin_per_hour": per_hour(analysis.fmin_cpd),
@@ -647,7 +650,10 @@ fn print_summary(a: &Analysis, report: &Report) {
         }
         None => outln!("no two-period fit could be made"),
     }
-    if a.single_period_rejected {
+    if report.verdict == tumble::analysis::Verdict::CannotAnswer {
+        outln!("verdict: the data cannot answer (see the notes)");
+    }
+    if report.single_period_rejected {
         for r in report.readings_ranked.iter().filter(|r| r.refined).take(3) {
             outln!(
                 "reading {} (misfit {:.1}): {}",

@@ -49,6 +49,10 @@ fn main() {
         rep.readings_ranked.len()
     );
     let fit = &rep.fit;
+    println!(
+        "  VERDICT {:?} trend dBIC {:?} notes {:?}",
+        rep.verdict, rep.trend_delta_bic, rep.notes
+    );
     let res = 1.0 / data.span_days();
     let coords = |f: f64| tumble::lattice::nearest_combination(f, e, 12, 0.1 * res).map(|x| x.0);
     for l in &fit.lines {

@@ -29,7 +29,8 @@
 //! below [`ContentOptions::rel_tol`] of the largest line.
 //!
 //! Lines are reported folded to positive frequency: the real lightcurve is
-//! `mag(t) = sum_lines A cos(2 pi f t + phase)` with `t` in days from the state's time origin.
+//! `mag(t) = mean_mag + sum_lines A cos(2 pi f t + phase)` with `t` in days from the state's time
+//! origin (checked against the time-domain render in `tests/content.rs`).
 
 use std::f64::consts::TAU;
 
@@ -89,6 +90,9 @@ pub struct Content {
     pub edge_rel: f64,
     /// Torus (= long-time) mean flux, in the flux function's units.
     pub mean_flux: f64,
+    /// The constant term `c_00`: the mean of `-2.5 log10(flux / mean_flux)` (not 0: the logarithm
+    /// of a mean is not the mean of the logarithms). `mag(t) = mean_mag + sum of the lines`.
+    pub mean_mag: f64,
 }
 
 /// What went wrong in [`torus_content`].
@@ -229,7 +233,9 @@ pub fn torus_content(
             }
         }
         lines.sort_by(|a, b| b.amplitude_mag.total_cmp(&a.amplitude_mag));
+        let mean_mag = coef[0].re;
         return Ok(Content {
+            mean_mag,
             f_phi_l_cpd: f_phi,
             f_psi_cpd: f_psi,
             lines,

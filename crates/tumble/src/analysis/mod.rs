@@ -110,9 +110,37 @@ pub struct RankedReading {
     pub reading: Reading,
 }
 
+/// What the data say about the rotation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Verdict {
+    /// Two periods are needed: non-principal-axis rotation.
+    Tumbling,
+    /// One period is enough.
+    OnePeriod,
+    /// The data cannot tell (no significant variation, or relative photometry whose blocks are
+    /// too short to test the periods the data need).
+    CannotAnswer,
+}
+
+/// Polynomial degree of the nightly-trend null model of relative photometry (offset, slope,
+/// curvature: what a period much longer than a block leaves within it).
+pub const TREND_DEGREE: usize = 2;
+
+/// A fit counts as poor when its reduced chi-square, after the red-noise factor, exceeds this
+/// (data with errors): the residuals are larger than both the quoted errors and correlated noise
+/// explain, so the model misses signal.
+pub const POOR_FIT_REDUCED_CHI2: f64 = 2.0;
+
 /// The result of [`analyze`].
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct Report {
+    /// The final decision (the fit's `single_period_rejected`, unless the data cannot answer).
+    pub verdict: Verdict,
+    /// `verdict == Tumbling`.
+    pub single_period_rejected: bool,
+    /// BIC of the nightly-trend null model minus the best period model's (relative photometry).
+    pub trend_delta_bic: Option<f64>,
     pub fit: Analysis,
     pub lattice: Option<LatticeReport>,
     /// Best first.
@@ -149,9 +177,88 @@ pub fn analyze(
     opts.validate()?;
     let fit = fitting::analyze(data, &opts.search, progress)?;
     let mut notes = Vec::new();
+    let mut verdict = if fit.single_period_rejected {
+        Verdict::Tumbling
+    } else {
+        Verdict::OnePeriod
+    };
+    if fit.lines.is_empty() && opts.search.line_seeds {
+        verdict = Verdict::CannotAnswer;
+        notes.push(format!(
+            "no line is detected at {} standard errors between {:.4} and {:.4} c/d: the data show no significant variation to analyse",
+            fitting::lines::MIN_LINE_SNR,
+            fit.fmin_cpd,
+            fit.fmax_cpd
+        ));
+    }
+    // Relative photometry: do the periods beat smooth nightly trends?
+    let best_period_bic = fit
+        .two
+        .as_ref()
+        .map_or(fit.single.bic, |t| t.bic.min(fit.single.bic));
+    let trend_delta_bic =
+        fitting::block_trend_fit(data, TREND_DEGREE).map(|(_, _, b)| b - best_period_bic);
+    if let Some(d) = trend_delta_bic
+        && d < crate::tolerances::FIT_BIC_STRONG_EVIDENCE
+    {
+        verdict = Verdict::CannotAnswer;
+        notes.push(format!(
+            "the blocks are too short to test a period: with a free zero point per block, a smooth trend within each block (a polynomial of degree {TREND_DEGREE}) fits the data as well as any period from {:.3} h (BIC difference {d:.1}, below {}); periods longer than about three times the longest block ({:.2} h) are not tested by these data",
+            24.0 / fit.fmax_cpd,
+            crate::tolerances::FIT_BIC_STRONG_EVIDENCE,
+            24.0 * data.longest_fitted_block_days(),
+        ));
+    }
+    // Relative photometry: a strong line may be the window alias of a slow variation below the
+    // searched range (the zero points absorb the slow line itself, while its alias reproduces the
+    // night-to-night change of the slopes). The slow alternative is fitted as one period: if it
+    // fits as well as the adopted model, the data cannot decide; if clearly better, one period.
+    let adopted_bic = if fit.single_period_rejected {
+        fit.two.as_ref().map_or(fit.single.bic, |t| t.bic)
+    } else {
+        fit.single.bic
+    };
+    if data.n_offsets() > 0 {
+        let slow = slow_alias_alternative(data, &fit);
+        if let Some((f_slow, slow_fit)) = slow {
+            let d = slow_fit.bic - adopted_bic;
+            if d < -crate::tolerances::FIT_BIC_STRONG_EVIDENCE {
+                verdict = Verdict::OnePeriod;
+                notes.push(format!(
+                    "a single period of {:.4} d (base {f_slow:.5} c/d, below the lowest frequency searched, {:.5} c/d) fits better than every period in range (BIC lower by {:.1}): the strongest lines are its window aliases; with a free zero point per block it is constrained only by the slopes and curvature within the blocks",
+                    1.0 / slow_fit.freqs_cpd[0],
+                    fit.fmin_cpd,
+                    -d
+                ));
+            } else if d < crate::tolerances::FIT_BIC_STRONG_EVIDENCE {
+                verdict = Verdict::CannotAnswer;
+                notes.push(format!(
+                    "the strongest line may be the window alias of a slow variation (a single period of {:.4} d, below the lowest frequency searched, fits as well: BIC difference {d:.1}): with a free zero point per block the two are not told apart, so neither the period nor tumbling is decided",
+                    1.0 / slow_fit.freqs_cpd[0]
+                ));
+            }
+        }
+    }
+    let adopted = fit
+        .two
+        .as_ref()
+        .filter(|_| fit.single_period_rejected)
+        .unwrap_or(&fit.single);
+    let quality = adopted.reduced_chi2 / (adopted.red_noise_beta * adopted.red_noise_beta);
+    if data.has_errors() && quality > POOR_FIT_REDUCED_CHI2 {
+        notes.push(format!(
+            "the adopted {} fit is poor: reduced chi-square {:.2}, {:.2} after the red-noise factor {:.2} (above {POOR_FIT_REDUCED_CHI2}): the model misses signal or the errors are underestimated; treat its periods and readings with caution",
+            if adopted.is_two_period() { "two-period" } else { "single-period" },
+            adopted.reduced_chi2,
+            quality,
+            adopted.red_noise_beta
+        ));
+    }
     let (lattice, readings_ranked) = match fit.two.as_ref() {
-        Some(two) => readings_of(data, &fit, two, opts, &mut notes)?,
-        None => (None, Vec::new()),
+        Some(two) if verdict != Verdict::CannotAnswer => {
+            readings_of(data, &fit, two, opts, &mut notes)?
+        }
+        _ => (None, Vec::new()),
     };
     let indistinguishable_readings = match readings_ranked.first() {
         Some(best) => readings_ranked
@@ -161,6 +268,9 @@ pub fn analyze(
         None => 0,
     };
     Ok(Report {
+        verdict,
+        single_period_rejected: verdict == Verdict::Tumbling,
+        trend_delta_bic,
         fit,
         lattice,
         readings_ranked,
@@ -168,6 +278,41 @@ pub fn analyze(
         notes,
     })
 }
+
+/// The best single-period fit at a slow window-alias partner `|f - o|` of the strongest lines
+/// (below the searched range), if any: the alternative a free zero point per block hides.
+fn slow_alias_alternative(data: &FitData, fit: &Analysis) -> Option<(f64, fitting::Fit)> {
+    let res = 1.0 / data.span_days();
+    let mut best: Option<(f64, fitting::Fit)> = None;
+    for line in fit.lines.iter().take(SLOW_ALIAS_LINES) {
+        for &o in &fit.alias_offsets_cpd {
+            let g = (line.freq_cpd - o).abs();
+            if !(g >= 0.5 * res && g < fit.fmin_cpd) {
+                continue;
+            }
+            // The line may be the fundamental or the second harmonic of the slow period.
+            for base in [g, 0.5 * g] {
+                if base < 0.5 * res {
+                    continue;
+                }
+                for order in 1..=SLOW_ALIAS_MAX_ORDER {
+                    if let Ok(f) = fitting::fit(data, &[base], order, true)
+                        && f.freqs_cpd[0] < fit.fmin_cpd
+                        && best.as_ref().is_none_or(|b| f.bic < b.1.bic)
+                    {
+                        best = Some((base, f));
+                    }
+                }
+            }
+        }
+    }
+    best
+}
+
+/// Strongest lines whose slow alias partners are tried.
+const SLOW_ALIAS_LINES: usize = 2;
+/// Highest order of the slow single-period alternative.
+const SLOW_ALIAS_MAX_ORDER: usize = 4;
 
 /// A basis to read: integer columns in fit coordinates divided by `scale` (1, or 2 for an index-2
 /// superlattice).

@@ -36,9 +36,9 @@ use crate::timeseries::TimeSeries;
 
 /// Most lines prewhitened.
 pub const MAX_LINES: usize = 10;
-/// A line is kept while its amplitude is at least this many standard errors (`sigma sqrt(2/N)`
-/// for white noise); 4.5 keeps the false-alarm rate per line below ~1e-4 over ~1e4 independent
-/// frequencies.
+/// A line is kept while its amplitude is at least this many standard errors (from the covariance
+/// of the joint fit with the zero points, about `sigma sqrt(2/N)` for an isolated line in white
+/// noise); 4.5 keeps the false-alarm rate per line below ~1e-4 over ~1e4 independent frequencies.
 pub const MIN_LINE_SNR: f64 = 4.5;
 /// Largest index of a relation lattice over the span of two lines.
 pub const MAX_RELATION_INDEX: i64 = 4;
@@ -68,7 +68,17 @@ pub struct LineEstimate {
 
 /// Weighted linear fit of sinusoids at `freqs` plus the zero points; returns the residuals,
 /// amplitudes and the weighted residual variance per point.
-fn fit_sinusoids(data: &FitData, freqs: &[f64]) -> Option<(Vec<f64>, Vec<f64>, f64)> {
+/// A joint fit of sinusoids: residuals, amplitudes, the amplitudes' standard errors from the
+/// covariance (with the zero points: a slow line that trades off against them gets a large one),
+/// and the weighted residual variance per point.
+struct SinusoidFit {
+    resid: Vec<f64>,
+    amps: Vec<f64>,
+    sigma_amps: Vec<f64>,
+    var: f64,
+}
+
+fn fit_sinusoids(data: &FitData, freqs: &[f64]) -> Option<SinusoidFit> {
     let n = data.len();
     let n_off = 1 + data.n_offsets();
     let p = n_off + 2 * freqs.len();
@@ -109,7 +119,9 @@ fn fit_sinusoids(data: &FitData, freqs: &[f64]) -> Option<(Vec<f64>, Vec<f64>, f
             ata[(a, b)] = ata[(b, a)];
         }
     }
-    let coef = ata.cholesky()?.solve(&aty);
+    let chol = ata.cholesky()?;
+    let coef = chol.solve(&aty);
+    let inv = chol.inverse();
     let (mut chi2, mut sw) = (0.0, 0.0);
     let resid: Vec<f64> = (0..n)
         .map(|i| {
@@ -121,10 +133,30 @@ fn fit_sinusoids(data: &FitData, freqs: &[f64]) -> Option<(Vec<f64>, Vec<f64>, f
             r
         })
         .collect();
-    let amps = (0..freqs.len())
+    let amps: Vec<f64> = (0..freqs.len())
         .map(|k| coef[n_off + 2 * k].hypot(coef[n_off + 2 * k + 1]))
         .collect();
-    Some((resid, amps, chi2 / sw))
+    // Covariance (A^T W A)^-1 scaled by the reduced chi-square (errors may be relative only).
+    let scale = chi2 / (n - p) as f64;
+    let sigma_amps = (0..freqs.len())
+        .map(|k| {
+            let (ic, is) = (n_off + 2 * k, n_off + 2 * k + 1);
+            let (c, s) = (coef[ic], coef[is]);
+            let a2 = c * c + s * s;
+            let var = if a2 > 0.0 {
+                (c * c * inv[(ic, ic)] + s * s * inv[(is, is)] + 2.0 * c * s * inv[(ic, is)]) / a2
+            } else {
+                0.5 * (inv[(ic, ic)] + inv[(is, is)])
+            };
+            (var.max(0.0) * scale).sqrt()
+        })
+        .collect();
+    Some(SinusoidFit {
+        resid,
+        amps,
+        sigma_amps,
+        var: chi2 / sw,
+    })
 }
 
 /// Weighted chi-square of the best single sinusoid at `f` plus the zero points fitted to `resid`
@@ -174,7 +206,7 @@ fn single_chi2(data: &FitData, resid: &[f64], f_cpd: f64) -> f64 {
 
 /// Offsets (c/d) of the strong sidelobes of the data's spectral window, where a line's aliases lie
 /// (the daily aliases of nightly runs, the monthly ones of a campaign).
-fn alias_offsets(data: &FitData) -> Vec<f64> {
+pub fn alias_offsets(data: &FitData) -> Vec<f64> {
     let span = data.span_days();
     let fmax = ALIAS_WINDOW_MAX_CPD.max(4.0 / span);
     let Ok(grid) = FreqGrid::from_range(0.0, fmax, 0.1 / span) else {
@@ -287,29 +319,28 @@ pub fn prewhiten(data: &FitData, fmin_cpd: f64, fmax_cpd: f64) -> Vec<LineEstima
             break;
         }
         freqs.push(best.1);
-        let Some((r, amps, var)) = fit_sinusoids(data, &freqs) else {
+        let Some(fitted) = fit_sinusoids(data, &freqs) else {
             freqs.pop();
             break;
         };
-        let a_new = *amps.last().expect("one per frequency");
-        // Amplitude standard error of a sinusoid in white noise of this variance.
-        let sigma_a = (2.0 * var / n as f64).sqrt();
-        if a_new / sigma_a < MIN_LINE_SNR {
+        let k = freqs.len() - 1;
+        if !(fitted.amps[k] >= MIN_LINE_SNR * fitted.sigma_amps[k]) {
             freqs.pop();
             break;
         }
-        resid = r;
+        let var = fitted.var;
         out = freqs
             .iter()
-            .zip(&amps)
-            .map(|(&f, &a)| LineEstimate {
+            .zip(fitted.amps.iter().zip(&fitted.sigma_amps))
+            .map(|(&f, (&a, &sa))| LineEstimate {
                 freq_cpd: f,
                 amplitude_mag: a,
                 sigma_freq_cpd: (6.0 / n as f64).sqrt() * var.sqrt()
                     / (std::f64::consts::PI * a.max(f64::MIN_POSITIVE) * span),
-                snr: a / sigma_a,
+                snr: a / sa,
             })
             .collect();
+        resid = fitted.resid;
     }
     out.sort_by(|a, b| b.amplitude_mag.total_cmp(&a.amplitude_mag));
     out

@@ -385,6 +385,20 @@ impl FitData {
         nyquist.min(cap).max(floor)
     }
 
+    /// Lowest frequency of a two-period series' term, c/d: with free zero points, a sinusoid
+    /// completing less than [`TERM_MIN_BLOCK_CYCLES`] of a cycle over the longest block is, within
+    /// every block, an offset plus a slight slope, so its column is nearly degenerate with the zero
+    /// points and its amplitude trades off against them (a spurious large term at a slow
+    /// combination frequency). Such terms are left out of the design; 0 without fitted blocks.
+    pub fn min_term_cpd(&self) -> f64 {
+        let longest = self.longest_fitted_block_days();
+        if longest > 0.0 {
+            TERM_MIN_BLOCK_CYCLES / longest
+        } else {
+            0.0
+        }
+    }
+
     /// Number of fitted zero points.
     pub fn n_offsets(&self) -> usize {
         self.offset_col.iter().flatten().count()
@@ -427,6 +441,10 @@ impl FitData {
 /// The automatic highest frequency is at least this many resolution elements `1/T` (sparse data
 /// with one point per night would otherwise get a range below its own resolution).
 pub const AUTO_FMAX_MIN_RESOLUTIONS: f64 = 20.0;
+
+/// Fewest cycles over the longest fitted block of a two-period term kept in the design
+/// ([`FitData::min_term_cpd`]); half the third of a cycle that a base frequency must complete.
+pub const TERM_MIN_BLOCK_CYCLES: f64 = 1.0 / 6.0;
 
 /// A series up to this long is one night's run, searched up to its pseudo-Nyquist frequency
 /// (fast rotators: 2008 TC3 spun in 97 s).
@@ -694,10 +712,7 @@ impl Fit {
 /// `refine` lets Levenberg-Marquardt move the frequencies (else they are held and get no error).
 pub fn fit(data: &FitData, freqs_cpd: &[f64], order: usize, refine: bool) -> Result<Fit, FitError> {
     check_freqs(freqs_cpd, order)?;
-    let layout = Layout {
-        n_offsets: data.n_offsets(),
-        terms: terms(order, freqs_cpd.len() == 2),
-    };
+    let layout = Layout::new(data, order, freqs_cpd);
     // Near-degenerate bases make two columns one sinusoid over the span: the least-squares
     // problem is then ill-posed however the solver copes, so refuse it before and after the
     // refinement (which can walk towards a degeneracy).
@@ -805,6 +820,82 @@ fn dress(data: &FitData, layout: &Layout, r: model::Refined, order: usize, refin
         red_noise_beta: 1.0,
         t_ref_days: data.t_ref_days,
     }
+}
+
+/// The null model of relative photometry: within each block with a free zero point, a polynomial
+/// of degree `degree` in time (smooth nightly trends, which is all a period much longer than a
+/// block leaves in such data), and one common constant for the fixed blocks. Returns its
+/// weighted chi-square, number of parameters and BIC; `None` without fitted blocks.
+pub fn block_trend_fit(data: &FitData, degree: usize) -> Option<(f64, usize, f64)> {
+    if data.n_offsets() == 0 {
+        return None;
+    }
+    let ng = data.fitted.len();
+    let d = degree + 1;
+    // Per fitted block: normal equations of the polynomial in (t - block mean time).
+    let mut t_mean = vec![(0.0f64, 0.0f64); ng];
+    for (i, &g) in data.group.iter().enumerate() {
+        t_mean[g].0 += data.t[i];
+        t_mean[g].1 += 1.0;
+    }
+    let mut ata = vec![vec![0.0f64; d * d]; ng];
+    let mut aty = vec![vec![0.0f64; d]; ng];
+    let (mut fixed_w, mut fixed_wy) = (0.0, 0.0);
+    let mut used = vec![false; ng];
+    for i in 0..data.len() {
+        let g = data.group[i];
+        let (w, y) = (data.w[i], data.y[i] + data.group_mean[g]);
+        if !data.fitted[g] {
+            fixed_w += w;
+            fixed_wy += w * y;
+            continue;
+        }
+        used[g] = true;
+        let x = data.t[i] - t_mean[g].0 / t_mean[g].1;
+        let mut pw = [1.0f64; 8];
+        for k in 1..d {
+            pw[k] = pw[k - 1] * x;
+        }
+        for a in 0..d {
+            aty[g][a] += w * pw[a] * y;
+            for b in 0..d {
+                ata[g][a * d + b] += w * pw[a] * pw[b];
+            }
+        }
+    }
+    let mut coef = vec![vec![0.0f64; d]; ng];
+    let mut params = usize::from(fixed_w > 0.0);
+    for g in 0..ng {
+        if !used[g] {
+            continue;
+        }
+        let m = DMatrix::from_row_slice(d, d, &ata[g]);
+        let b = nalgebra::DVector::from_column_slice(&aty[g]);
+        // A block with fewer distinct times than coefficients: the pseudo-inverse fits what it can.
+        let svd = m.svd(true, true);
+        let tol = svd.singular_values.max() * 1e-12;
+        let c = svd.solve(&b, tol).ok()?;
+        params += svd.singular_values.iter().filter(|&&v| v > tol).count();
+        coef[g] = c.iter().copied().collect();
+    }
+    let fixed_mean = if fixed_w > 0.0 {
+        fixed_wy / fixed_w
+    } else {
+        0.0
+    };
+    let mut chi2 = 0.0;
+    for i in 0..data.len() {
+        let g = data.group[i];
+        let y = data.y[i] + data.group_mean[g];
+        let model = if data.fitted[g] {
+            let x = data.t[i] - t_mean[g].0 / t_mean[g].1;
+            coef[g].iter().rev().fold(0.0, |acc, c| acc * x + c)
+        } else {
+            fixed_mean
+        };
+        chi2 += data.w[i] * (y - model).powi(2);
+    }
+    Some((chi2, params, bic(chi2, data.len(), params)))
 }
 
 /// `N ln(chi2/N) + p ln N`.

@@ -40,6 +40,23 @@ pub(super) struct Layout {
 }
 
 impl Layout {
+    /// The terms of a series of `order` at `freqs_cpd` without those the data's free zero points
+    /// absorb (two-period series only; see [`FitData::min_term_cpd`]).
+    pub fn new(data: &FitData, order: usize, freqs_cpd: &[f64]) -> Layout {
+        let two = freqs_cpd.len() == 2;
+        let mut ts = terms(order, two);
+        let min = data.min_term_cpd();
+        if two && min > 0.0 {
+            ts.retain(|t| {
+                (f64::from(t.j) * freqs_cpd[0] + f64::from(t.k) * freqs_cpd[1]).abs() >= min
+            });
+        }
+        Layout {
+            n_offsets: data.n_offsets(),
+            terms: ts,
+        }
+    }
+
     pub fn n_linear(&self) -> usize {
         1 + self.n_offsets + 2 * self.terms.len()
     }

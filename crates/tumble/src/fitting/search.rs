@@ -202,6 +202,8 @@ pub struct Analysis {
     pub lines: Vec<LineEstimate>,
     /// The lattices their integer relations suggest, best first (each seeds a fit).
     pub relation_lattices: Vec<RelationLattice>,
+    /// Offsets (c/d) of the strong sidelobes of the spectral window: where aliases lie.
+    pub alias_offsets_cpd: Vec<f64>,
 }
 
 /// Accuracy of the seed periodogram's fast (NUFFT) sums relative to its largest power: far below
@@ -356,10 +358,7 @@ pub fn analyze(
         }
     }
     progress.start(pairs.len() as u64);
-    let scan_layout = Layout {
-        n_offsets: data.n_offsets(),
-        terms: terms(opts.search_order, true),
-    };
+
     let steps = (opts.box_half_width_resolutions / opts.box_step_resolutions).round() as i64;
     let mut candidates: Vec<Candidate> = pairs
         .par_iter()
@@ -375,7 +374,8 @@ pub fn analyze(
                     {
                         continue;
                     }
-                    if let Some(c) = model::chi2_at(data, &scan_layout, &[f1, f2])
+                    let layout = Layout::new(data, opts.search_order, &[f1, f2]);
+                    if let Some(c) = model::chi2_at(data, &layout, &[f1, f2])
                         && best.is_none_or(|(bc, _)| c < bc)
                     {
                         best = Some((c, [f1, f2]));
@@ -400,7 +400,8 @@ pub fn analyze(
     // Seeds from the relations of the prewhitened lines: straight to Levenberg-Marquardt (the
     // relation fixes each base to a fraction of 1/T).
     let found_lines = if opts.line_seeds {
-        lines::prewhiten(data, fmin_base, fmax_cpd)
+        // Lines may lie below the lowest base (a base is a lattice vector, a line any point).
+        lines::prewhiten(data, (0.5 * fmin_base).max(0.5 * res), fmax_cpd)
     } else {
         Vec::new()
     };
@@ -429,8 +430,7 @@ pub fn analyze(
         let fmax = opts
             .global_fmax_cpd
             .unwrap_or_else(|| bases.iter().copied().fold(fmin_base, f64::max));
-        let (found, evaluations) =
-            global_minima(data, &scan_layout, opts, fmin_base, fmax, res, min_comb)?;
+        let (found, evaluations) = global_minima(data, opts, fmin_base, fmax, res, min_comb)?;
         global_evaluations = evaluations;
         let refined: Vec<Candidate> = found
             .par_iter()
@@ -500,6 +500,7 @@ pub fn analyze(
         global_evaluations,
         lines: found_lines,
         relation_lattices: relations,
+        alias_offsets_cpd: lines::alias_offsets(data),
     })
 }
 
@@ -527,7 +528,6 @@ const GLOBAL_MINIMA: usize = 20;
 /// The best local minima (8-neighbour) of chi-square over the grid `fmin <= f1 < f2 <= fmax`.
 fn global_minima(
     data: &FitData,
-    layout: &Layout,
     opts: &SearchOptions,
     fmin: f64,
     fmax: f64,
@@ -554,7 +554,8 @@ fn global_minima(
                     if k <= i || min_combination_cpd(f(i), f(k), opts.search_order) < min_comb {
                         return f64::INFINITY;
                     }
-                    model::chi2_at(data, layout, &[f(i), f(k)]).unwrap_or(f64::INFINITY)
+                    let layout = Layout::new(data, opts.search_order, &[f(i), f(k)]);
+                    model::chi2_at(data, &layout, &[f(i), f(k)]).unwrap_or(f64::INFINITY)
                 })
                 .collect()
         })

@@ -52,7 +52,10 @@
 
 mod summary;
 
-pub use summary::{Bin, PatternSummary, Rate, SnrCurve, Summary, snr_curve, summarize};
+pub use summary::{
+    Bin, HEADLINE_SNR, PatternSummary, Rate, SnrCurve, Summary, logistic_snr_curve, snr_curve,
+    summarize,
+};
 
 use std::f64::consts::PI;
 
@@ -780,6 +783,8 @@ pub struct CaseResult {
     pub weakest_needed_snr: f64,
     pub needed_lines: Vec<(i32, i32)>,
     pub single_period_rejected: bool,
+    /// The analysis' verdict (`None` if it did not run).
+    pub verdict: Option<crate::analysis::Verdict>,
     pub delta_bic: Option<f64>,
     pub f1_cpd: Option<f64>,
     pub f2_cpd: Option<f64>,
@@ -811,6 +816,7 @@ pub fn run_case(opts: &RecoveryOptions, case: Case) -> CaseResult {
         weakest_needed_snr: 0.0,
         needed_lines: Vec::new(),
         single_period_rejected: false,
+        verdict: None,
         delta_bic: None,
         f1_cpd: None,
         f2_cpd: None,
@@ -838,7 +844,8 @@ fn score(opts: &RecoveryOptions, r: &mut CaseResult) -> Result<(), String> {
     let data = obs.fit_data()?;
     let report =
         analysis::analyze(&data, &opts.analysis, &NoProgress).map_err(|e| e.to_string())?;
-    r.single_period_rejected = report.fit.single_period_rejected;
+    r.single_period_rejected = report.single_period_rejected;
+    r.verdict = Some(report.verdict);
     r.delta_bic = report.fit.delta_bic;
     r.notes = report.notes.clone();
     r.readings = report.readings_ranked.len();

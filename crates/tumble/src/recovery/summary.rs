@@ -165,15 +165,20 @@ fn lattice_ok(c: &CaseResult) -> bool {
 /// Logistic fit of `recognised` on `log10 snr` (module docs); `None` with too few cases or no
 /// contrast (all recognised or none).
 pub fn snr_curve(cases: &[&CaseResult]) -> Option<SnrCurve> {
-    let data: Vec<(f64, f64)> = cases
+    let data: Vec<(f64, bool)> = cases
         .iter()
         .filter(|c| c.weakest_needed_snr > 0.0)
-        .map(|c| {
-            (
-                c.weakest_needed_snr.log10(),
-                if c.recognised() { 1.0 } else { 0.0 },
-            )
-        })
+        .map(|c| (c.weakest_needed_snr, c.recognised()))
+        .collect();
+    logistic_snr_curve(&data)
+}
+
+/// The logistic fit of `(snr, recognised)` pairs (module docs).
+pub fn logistic_snr_curve(points: &[(f64, bool)]) -> Option<SnrCurve> {
+    let data: Vec<(f64, f64)> = points
+        .iter()
+        .filter(|p| p.0 > 0.0 && p.0.is_finite())
+        .map(|&(snr, r)| (snr.log10(), if r { 1.0 } else { 0.0 }))
         .collect();
     let n = data.len();
     let k: f64 = data.iter().map(|d| d.1).sum();
