@@ -449,7 +449,7 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
     let out = |name: &str| args.out.join(name);
     write_outputs(&loaded, &fit_data, analysis, &readings, &cl, t0, &out)?;
 
-    let best_two_bic = analysis.candidates.first().map_or(f64::NAN, |c| c.fit.bic);
+    let best_two_bic = analysis.candidates.first().map_or(f64::NAN, |c| c.rank_bic);
     let single_best_bic = analysis.single.bic;
     let mut summary = json!({
         "input": args.input.display().to_string(),
@@ -476,7 +476,11 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
         "global_scan_evaluations": analysis.global_evaluations,
         "candidates": analysis.candidates.iter().enumerate().map(|(i, c)| {
             let mut v = fit_json(&c.fit, best_two_bic);
+            // Ranked (and compared) by the BIC at the best order.
+            v["delta_bic"] = json!(c.rank_bic - best_two_bic);
             v["rank"] = json!(i + 1);
+            v["rank_bic"] = json!(c.rank_bic);
+            v["best_order"] = json!(c.best_order);
             v["seed_per_hour"] = json!([per_hour(c.seed_cpd[0]), per_hour(c.seed_cpd[1])]);
             v
         }).collect::<Vec<_>>(),
@@ -516,7 +520,7 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
     // Readings of every candidate the data do not distinguish from the best.
     let mut competing = Vec::new();
     for (i, c) in analysis.candidates.iter().enumerate() {
-        if c.fit.bic - best_two_bic >= tumble::tolerances::FIT_BIC_STRONG_EVIDENCE {
+        if c.rank_bic - best_two_bic >= tumble::tolerances::FIT_BIC_STRONG_EVIDENCE {
             break;
         }
         let r = readings_of_lattice(&c.fit, analysis.fmin_cpd, axis_ratios, nominal)?;
@@ -524,7 +528,7 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
             "rank": i + 1,
             "f1_per_hour": per_hour(c.fit.freqs_cpd[0]),
             "f2_per_hour": per_hour(c.fit.freqs_cpd[1]),
-            "delta_bic": c.fit.bic - best_two_bic,
+            "delta_bic": c.rank_bic - best_two_bic,
             "admissible_readings": r.iter().filter(|r| r.reading.admissible).map(|r| {
                 json!({"basis": r.basis, "description": r.reading.description,
                        "forbidden_terms": r.reading.forbidden_terms.len(),
@@ -595,7 +599,7 @@ fn published_comparison(args: &AnalyzeArgs, data: &FitData, a: &Analysis) -> Res
                     .max(x.3.abs())
                     .total_cmp(&y.2.abs().max(y.3.abs()))
             });
-        let best_bic = a.candidates.first().map_or(f64::NAN, |c| c.fit.bic);
+        let best_bic = a.candidates.first().map_or(f64::NAN, |c| c.rank_bic);
         let order = a.two.as_ref().map_or(args.order, |t| t.order);
         let held = tumble::fitting::fit(data, &[24.0 * g1, 24.0 * g2], order, false).ok();
         let mut v = json!({
@@ -612,7 +616,7 @@ fn published_comparison(args: &AnalyzeArgs, data: &FitData, a: &Analysis) -> Res
                 "f2_minus_published_per_hour": d2,
                 "f1_difference_sigmas": d1 / per_hour(c.fit.sigma_freqs_cpd[0]),
                 "f2_difference_sigmas": d2 / per_hour(c.fit.sigma_freqs_cpd[1]),
-                "delta_bic": c.fit.bic - best_bic,
+                "delta_bic": c.rank_bic - best_bic,
             });
         }
         out.insert("pair".into(), v);
@@ -762,7 +766,7 @@ fn write_outputs(
         )
         .as_bytes(),
     )?;
-    let best_bic = a.candidates.first().map_or(f64::NAN, |c| c.fit.bic);
+    let best_bic = a.candidates.first().map_or(f64::NAN, |c| c.rank_bic);
     write_atomic(
         &out("candidates.csv"),
         csv_text(
@@ -788,8 +792,8 @@ fn write_outputs(
                     c.fit.order as f64,
                     c.fit.chi2,
                     c.fit.reduced_chi2,
-                    c.fit.bic,
-                    c.fit.bic - best_bic,
+                    c.rank_bic,
+                    c.rank_bic - best_bic,
                 ]
             }),
         )
@@ -1024,7 +1028,7 @@ fn report_html(
         h.push_str("</table>");
     }
     h.push_str("<h2>Two-period candidates</h2><table><tr><th>rank</th><th>f1 (/h)</th><th>f2 (/h)</th><th>P1 (h)</th><th>P2 (h)</th><th>BIC</th><th>&Delta;BIC</th><th>reduced &chi;&sup2;</th></tr>");
-    let best = a.candidates.first().map_or(0.0, |c| c.fit.bic);
+    let best = a.candidates.first().map_or(0.0, |c| c.rank_bic);
     for (i, c) in a.candidates.iter().enumerate() {
         let _ = write!(
             h,
@@ -1034,8 +1038,8 @@ fn report_html(
             per_hour(c.fit.freqs_cpd[1]),
             24.0 * c.fit.period_days(0),
             24.0 * c.fit.period_days(1),
-            c.fit.bic,
-            c.fit.bic - best,
+            c.rank_bic,
+            c.rank_bic - best,
             c.fit.reduced_chi2
         );
     }

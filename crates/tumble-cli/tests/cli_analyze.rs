@@ -151,6 +151,22 @@ step_minutes = 10.0
         "{mode}: true reading [{}] {}",
         truth["basis"], truth["description"]
     );
+    // The blind ranking lists it among its best readings.
+    let ranked = j["readings_ranked"].as_array().unwrap();
+    let rank = ranked.iter().position(|r| {
+        r["mode"] == mode
+            && (1.0 / (24.0 * f(r, "p_phi_l_days")) - f_phi_l).abs() <= tol_f
+            && (1.0 / (24.0 * f(r, "p_psi_days")) - f_psi).abs() <= tol_f
+    });
+    eprintln!(
+        "{mode}: rank of the true reading {:?} of {}",
+        rank.map(|k| k + 1),
+        ranked.len()
+    );
+    assert!(
+        rank.is_some_and(|k| k < 3),
+        "{mode}: true reading not in the top 3"
+    );
     // Solved at the true shape, the ellipsoid forbids none of the significant terms.
     assert_eq!(
         truth["forbidden_terms"].as_array().unwrap().len(),

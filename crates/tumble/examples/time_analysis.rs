@@ -96,6 +96,25 @@ fn main() {
             coords(cd.fit.freqs_cpd[1])
         );
     }
+    if let Some(two) = &fit.two {
+        println!(
+            "  two f=({:.5},{:.5}) order {} bic {:.1} chi2r {:.2}",
+            two.freqs_cpd[0], two.freqs_cpd[1], two.order, two.bic, two.reduced_chi2
+        );
+        let mut ts: Vec<_> = two.terms.iter().filter(|t| t.significant).collect();
+        ts.sort_by(|a, b| b.amplitude_mag.total_cmp(&a.amplitude_mag));
+        for t in ts.iter().take(12) {
+            println!(
+                "     term ({},{}) f={:.5} A={:.4} snr={:.1} truth={:?}",
+                t.term.j,
+                t.term.k,
+                t.freq_cpd,
+                t.amplitude_mag,
+                t.snr,
+                coords(t.freq_cpd.abs())
+            );
+        }
+    }
     if let Some(l) = &rep.lattice {
         println!(
             "  lattice g=({:.5},{:.5}) index {} truth={:?},{:?}",

@@ -1007,9 +1007,13 @@ pub struct BasisReading {
 /// [`interpret`] of the whole lattice `j f1 + k f2`, not just of the basis `(f1, f2)` a fit
 /// happened to choose: `(f1, f2 - a f1)` and `(f1 - a f2, f2)` span the same frequencies, and a
 /// base of a lightcurve is often a combination such as `2/P_phi_S = 2/P_phi_L + 2/P_psi`. Every
-/// such change of basis with `a = 1, 2` whose frequencies stay at or above `fmin_cpd` is read too,
+/// such change of basis with `a = 1, 2` is read too,
 /// with the significant terms mapped to it (`j f1 + k f2 = (j + a k) f1 + k (f2 - a f1)
-/// = j (f1 - a f2) + (k + a j) f2`). Admissible readings first, then fewer forbidden terms.
+/// = j (f1 - a f2) + (k + a j) f2`); a base that comes out negative is flipped (with its terms'
+/// coefficients), never dropped, and bases below `fmin_cpd` are kept (they are lattice vectors,
+/// not fitted periods; `fmin_cpd` is kept in the signature for callers). Admissible readings
+/// first, then fewer forbidden terms. (The blind analysis reads the whole lattice instead:
+/// [`crate::analysis`].)
 pub fn interpret_bases(
     f1_cpd: f64,
     f2_cpd: f64,
@@ -1051,9 +1055,28 @@ pub fn interpret_bases(
                 .collect(),
         ));
     }
+    let _ = fmin_cpd;
     let mut out = Vec::new();
-    for (basis, n1, n2, g1, g2, terms) in bases {
-        if !(g1 >= fmin_cpd && g2 >= fmin_cpd) || (g1 - g2).abs() <= 1e-9 * g1.max(g2) {
+    for (basis, n1, n2, mut g1, mut g2, mut terms) in bases {
+        // A negative base is flipped, never dropped: -g spans the same lattice, and its terms'
+        // coefficients change sign. A base below the search's fmin is kept: it is a lattice
+        // vector, not a fitted period (the terms may require it).
+        let (mut n1, mut n2) = (n1, n2);
+        if g1 < 0.0 {
+            g1 = -g1;
+            n1 = format!("-{n1}");
+            for t in &mut terms {
+                t.0 = -t.0;
+            }
+        }
+        if g2 < 0.0 {
+            g2 = -g2;
+            n2 = format!("-{n2}");
+            for t in &mut terms {
+                t.1 = -t.1;
+            }
+        }
+        if !(g1 > 0.0 && g2 > 0.0) || (g1 - g2).abs() <= 1e-9 * g1.max(g2) {
             continue;
         }
         for mut reading in interpret(g1, g2, &terms, opts)? {

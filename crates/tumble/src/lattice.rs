@@ -268,6 +268,19 @@ pub fn index2_superlattices(basis: &IBasis) -> [IBasis; 3] {
     ]
 }
 
+/// The three sublattices of the lattice of `basis` with index 2: `(2 b1, b2)`, `(b1, 2 b2)` and
+/// `(b1 + b2, 2 b2)`, in Hermite normal form.
+pub fn index2_sublattices(basis: &IBasis) -> [IBasis; 3] {
+    let [b1, b2] = *basis;
+    let twice = |v: IVec| [2 * v[0], 2 * v[1]];
+    let hnf = |b: IBasis| span_basis(&b).unwrap_or(b);
+    [
+        hnf([twice(b1), b2]),
+        hnf([b1, twice(b2)]),
+        hnf([[b1[0] + b2[0], b1[1] + b2[1]], twice(b2)]),
+    ]
+}
+
 /// The integer coefficients `(n, m)` with `|n|, |m| <= max_coef` for which `n e1 + m e2` is
 /// closest to `f_cpd`, and the misfit; the smallest `|n| + |m|` wins among those within `tol_cpd`
 /// (a frequency can be close to many combinations with large coefficients).

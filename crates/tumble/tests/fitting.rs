@@ -734,7 +734,13 @@ fn check_bic_bookkeeping(a: &Analysis) {
         }
     }
     for w in a.candidates.windows(2) {
-        assert!(w[0].fit.bic <= w[1].fit.bic, "candidates best first");
+        assert!(w[0].rank_bic <= w[1].rank_bic, "candidates best first");
+    }
+    for c in &a.candidates {
+        assert!(
+            c.rank_bic <= c.fit.bic,
+            "the rank BIC is the better of the two"
+        );
     }
 }
 

@@ -367,13 +367,29 @@ fn readings_of(
     notes: &mut Vec<String>,
 ) -> Result<(Option<LatticeReport>, Vec<RankedReading>), AnalysisError> {
     let f = [two.freqs_cpd[0], two.freqs_cpd[1]];
-    let sig: Vec<&fitting::TermFit> = two.terms.iter().filter(|t| t.significant).collect();
+    // The lattice the BIC supports (the fit's, or a sublattice when the fit's basis is finer than
+    // the lightcurve's), reduced in the form of its significant terms.
+    let supported = fitting::supported_lattice(data, two).unwrap_or([[1, 0], [0, 1]]);
+    let sig: Vec<&fitting::TermFit> = two
+        .terms
+        .iter()
+        .filter(|t| {
+            t.significant
+                && lattice::coefficients(&supported, [i64::from(t.term.j), i64::from(t.term.k)])
+                    .is_some()
+        })
+        .collect();
     let terms: Vec<IVec> = sig
         .iter()
         .map(|t| [i64::from(t.term.j), i64::from(t.term.k)])
         .collect();
     let weights: Vec<f64> = sig.iter().map(|t| t.amplitude_mag.powi(2)).collect();
-    let Some(reduced) = lattice::reduce(f, &terms, &weights) else {
+    let reduced = if terms.len() >= 2 {
+        lattice::reduce_lattice(supported, f, &terms, &weights)
+    } else {
+        None
+    };
+    let Some(reduced) = reduced else {
         notes.push(
             "the significant terms of the two-period fit lie on one line of the lattice: they do \
              not determine two base frequencies"

@@ -44,6 +44,8 @@ pub const MIN_LINE_SNR: f64 = 4.5;
 pub const MAX_RELATION_INDEX: i64 = 4;
 /// Largest order `|j| + |k|` of a line in a relation lattice's reduced basis.
 pub const MAX_RELATION_ORDER: i64 = 6;
+/// Window aliases tried per line in the relation search (the strongest sidelobes, each sign).
+const RELATION_ALIASES: usize = 2;
 /// Lines whose pairs generate relation candidates (the strongest).
 const RELATION_PAIR_LINES: usize = 6;
 /// Frequency tolerance of a relation: the line's standard error times this, plus
@@ -324,7 +326,8 @@ pub fn prewhiten(data: &FitData, fmin_cpd: f64, fmax_cpd: f64) -> Vec<LineEstima
             break;
         };
         let k = freqs.len() - 1;
-        if !(fitted.amps[k] >= MIN_LINE_SNR * fitted.sigma_amps[k]) {
+        let snr = fitted.amps[k] / fitted.sigma_amps[k];
+        if snr.is_nan() || snr < MIN_LINE_SNR {
             freqs.pop();
             break;
         }
@@ -380,17 +383,42 @@ pub fn relation_lattices(
     span_days: f64,
     fmax_cpd: f64,
     max_out: usize,
+    alias_offsets_cpd: &[f64],
 ) -> Vec<RelationLattice> {
     let res = 1.0 / span_days;
     let tol: Vec<f64> = lines
         .iter()
         .map(|l| RELATION_TOL_SIGMAS * l.sigma_freq_cpd + RELATION_TOL_RESOLUTIONS * res)
         .collect();
+    // Each line where it was found, or at one of its window aliases (a prewhitened peak of gapped
+    // data is often an alias): the positions tried, with their extra description cost.
+    let mut shifts: Vec<(f64, f64)> = vec![(0.0, 0.0)];
+    let alias_bits = (1.0 + 2.0 * alias_offsets_cpd.len() as f64).ln();
+    for &o in alias_offsets_cpd.iter().take(RELATION_ALIASES) {
+        shifts.push((o, alias_bits));
+        shifts.push((-o, alias_bits));
+    }
+    let positions = |l: usize| -> Vec<(f64, f64)> {
+        shifts
+            .iter()
+            .map(|&(o, bits)| (lines[l].freq_cpd + o, bits))
+            .filter(|p| p.0 > 0.0)
+            .collect()
+    };
     let top = lines.len().min(RELATION_PAIR_LINES);
     let mut found: Vec<RelationLattice> = Vec::new();
+    let mut pairs: Vec<(usize, usize, f64, f64)> = Vec::new();
     for a in 0..top {
         for b in a + 1..top {
-            let (na, nb) = (lines[a].freq_cpd, lines[b].freq_cpd);
+            for (na, _) in positions(a) {
+                for (nb, _) in positions(b) {
+                    pairs.push((a, b, na, nb));
+                }
+            }
+        }
+    }
+    for (a, b, na, nb) in pairs {
+        {
             for d in 1..=MAX_RELATION_INDEX {
                 for h in hnf_of_index(d) {
                     // The sublattice spanned by the rows (a, b), (0, c) has the basis matrix
@@ -418,23 +446,29 @@ pub fn relation_lattices(
                     }
                     let mut score = 0.0;
                     let mut explained = Vec::new();
-                    for (l, line) in lines.iter().enumerate() {
-                        let Some((c, _)) = lattice::nearest_combination(
-                            line.freq_cpd,
-                            g,
-                            MAX_RELATION_ORDER,
-                            tol[l],
-                        ) else {
-                            continue;
-                        };
-                        let order = c[0].abs() + c[1].abs();
-                        if order > MAX_RELATION_ORDER || order == 0 {
-                            continue;
+                    for (l, &tol_l) in tol.iter().enumerate() {
+                        // The best position of the line on this lattice (lowest cost).
+                        let mut best: Option<(f64, IVec)> = None;
+                        for (pos, extra) in positions(l) {
+                            let Some((c, _)) =
+                                lattice::nearest_combination(pos, g, MAX_RELATION_ORDER, tol_l)
+                            else {
+                                continue;
+                            };
+                            let order = c[0].abs() + c[1].abs();
+                            if order > MAX_RELATION_ORDER || order == 0 {
+                                continue;
+                            }
+                            let cost = 2.0 * (2.0 * order as f64 + 1.0).ln() + extra;
+                            if best.is_none_or(|b| cost < b.0) {
+                                best = Some((cost, c));
+                            }
                         }
-                        let where_bits = (fmax_cpd / (2.0 * tol[l])).max(1.0).ln();
-                        let which_bits = 2.0 * (2.0 * order as f64 + 1.0).ln();
-                        score += where_bits - which_bits;
-                        explained.push((l, c));
+                        if let Some((cost, c)) = best {
+                            let where_bits = (fmax_cpd / (2.0 * tol_l)).max(1.0).ln();
+                            score += where_bits - cost;
+                            explained.push((l, c));
+                        }
                     }
                     // The two bases themselves cost two frequencies.
                     score -= 2.0 * (fmax_cpd / res).max(1.0).ln();

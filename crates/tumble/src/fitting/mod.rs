@@ -822,6 +822,58 @@ fn dress(data: &FitData, layout: &Layout, r: model::Refined, order: usize, refin
     }
 }
 
+/// The lattice of `(j, k)` the data support for a two-period fit (an integer basis in the fit's
+/// coordinates, columns): the fit's own `Z^2`, or the index-2 sublattice (`j` even, `k` even or
+/// `j + k` even) whose terms alone give a lower BIC, repeated while it does (at most
+/// [`MAX_SUBLATTICE_STEPS`] times). A fit whose basis is finer than the lightcurve's lattice (a
+/// base at half a true frequency, which can fit better at a given order by reaching more of the
+/// lattice along one direction) spends its odd terms on nothing, and the BIC says so. `None` for
+/// a single-period fit.
+pub fn supported_lattice(data: &FitData, fit: &Fit) -> Option<crate::lattice::IBasis> {
+    if !fit.is_two_period() {
+        return None;
+    }
+    let f = [fit.freqs_cpd[0], fit.freqs_cpd[1]];
+    let all = Layout::new(data, fit.order, &f);
+    let bic_of = |keep: &dyn Fn(Term) -> bool| -> Option<f64> {
+        let layout = Layout {
+            n_offsets: all.n_offsets,
+            terms: all.terms.iter().copied().filter(|&t| keep(t)).collect(),
+        };
+        if layout.terms.is_empty() {
+            return None;
+        }
+        let p = layout.n_linear() + 2;
+        model::chi2_svd(data, &layout, &f).map(|c| bic(c, data.len(), p))
+    };
+    let mut basis: crate::lattice::IBasis = [[1, 0], [0, 1]];
+    let mut current = bic_of(&|_| true)?;
+    for _ in 0..MAX_SUBLATTICE_STEPS {
+        let mut best: Option<(f64, crate::lattice::IBasis)> = None;
+        for sub in crate::lattice::index2_sublattices(&basis) {
+            let keep = |t: Term| {
+                crate::lattice::coefficients(&sub, [i64::from(t.j), i64::from(t.k)]).is_some()
+            };
+            if let Some(b) = bic_of(&keep)
+                && best.is_none_or(|x| b < x.0)
+            {
+                best = Some((b, sub));
+            }
+        }
+        match best {
+            Some((b, sub)) if b < current => {
+                current = b;
+                basis = sub;
+            }
+            _ => break,
+        }
+    }
+    Some(basis)
+}
+
+/// Index-2 steps of [`supported_lattice`] (index up to 4).
+pub const MAX_SUBLATTICE_STEPS: usize = 2;
+
 /// The null model of relative photometry: within each block with a free zero point, a polynomial
 /// of degree `degree` in time (smooth nightly trends, which is all a period much longer than a
 /// block leaves in such data), and one common constant for the fixed blocks. Returns its

@@ -220,6 +220,20 @@ pub(super) fn chi2_at(data: &FitData, layout: &Layout, freqs_cpd: &[f64]) -> Opt
     Some(chi2.max(0.0))
 }
 
+/// Weighted chi-square of the linear fit at fixed frequencies by SVD: slower than [`chi2_at`]
+/// but robust where the normal equations of a high-order design lose positive definiteness.
+pub(super) fn chi2_svd(data: &FitData, layout: &Layout, freqs_cpd: &[f64]) -> Option<f64> {
+    if data.len() <= layout.n_linear() {
+        return None;
+    }
+    let (a, y) = weighted_design(data, layout, freqs_cpd);
+    let svd = a.clone().svd(true, true);
+    let smax = svd.singular_values.max();
+    let eps = smax * (data.len().max(layout.n_linear()) as f64) * f64::EPSILON;
+    let c = svd.solve(&y, eps).ok()?;
+    Some((&y - &a * &c).norm_squared())
+}
+
 /// The full weighted design matrix `sqrt(w) A` and `sqrt(w) y`.
 fn weighted_design(
     data: &FitData,

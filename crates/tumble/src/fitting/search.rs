@@ -36,6 +36,9 @@ pub struct SearchOptions {
     pub order: usize,
     /// Order of the two-period grid scans (default 3: the scans are the cost).
     pub search_order: usize,
+    /// Highest order at which the leading candidates are compared and the best is refitted
+    /// (default 8; only orders with at least 6 points per parameter).
+    pub max_order: usize,
     /// Highest order tried for the single-period series (default 8).
     pub single_max_order: usize,
     /// Lowest base frequency, c/d (default `0.5/T`).
@@ -69,6 +72,7 @@ impl Default for SearchOptions {
         SearchOptions {
             order: 4,
             search_order: 3,
+            max_order: 8,
             single_max_order: 8,
             fmin_cpd: None,
             fmax_cpd: None,
@@ -96,6 +100,9 @@ impl SearchOptions {
         };
         if !(2..=12).contains(&self.order) {
             return bad("order", self.order as f64, "must be in 2..=12");
+        }
+        if !(self.order..=16).contains(&self.max_order) {
+            return bad("max_order", self.max_order as f64, "must be in order..=16");
         }
         if !(1..=self.order).contains(&self.search_order) {
             return bad(
@@ -163,6 +170,22 @@ pub struct Candidate {
     pub fit: Fit,
     /// The base-frequency pair whose box scan led here, c/d.
     pub seed_cpd: [f64; 2],
+    /// The BIC that ranks the candidates: of `fit` (at `order`), or for the leading candidates of
+    /// the linear fit at their best order up to `max_order` when lower.
+    pub rank_bic: f64,
+    /// The order of `rank_bic`.
+    pub best_order: usize,
+}
+
+impl Candidate {
+    fn new(fit: Fit, seed_cpd: [f64; 2]) -> Candidate {
+        Candidate {
+            rank_bic: fit.bic,
+            best_order: fit.order,
+            fit,
+            seed_cpd,
+        }
+    }
 }
 
 /// What [`analyze`] found.
@@ -188,7 +211,7 @@ pub struct Analysis {
     pub single_candidates: Vec<Fit>,
     /// The best two-period fit (order chosen by BIC), if any could be fitted.
     pub two: Option<Fit>,
-    /// Distinct two-period solutions at `order`, best (lowest BIC) first.
+    /// Distinct two-period solutions at `order`, best first by [`Candidate::rank_bic`].
     pub candidates: Vec<Candidate>,
     /// `BIC(single) - BIC(two)`.
     pub delta_bic: Option<f64>,
@@ -388,10 +411,7 @@ pub fn analyze(
                 let ok = f1 >= fmin_base
                     && f2 >= fmin_base
                     && min_combination_cpd(f1, f2, opts.order) >= min_comb;
-                ok.then_some(Candidate {
-                    fit: normalise_pair(fit),
-                    seed_cpd: [a, b],
-                })
+                ok.then(|| Candidate::new(normalise_pair(fit), [a, b]))
             });
             progress.advance(1);
             out
@@ -405,7 +425,14 @@ pub fn analyze(
     } else {
         Vec::new()
     };
-    let relations = lines::relation_lattices(&found_lines, span, fmax_cpd, RELATION_CANDIDATES);
+    let alias_offsets_cpd = lines::alias_offsets(data);
+    let relations = lines::relation_lattices(
+        &found_lines,
+        span,
+        fmax_cpd,
+        RELATION_CANDIDATES,
+        &alias_offsets_cpd,
+    );
     let relation_seeds: Vec<[f64; 2]> = relations
         .iter()
         .filter_map(|r| searchable_basis(r.g_cpd, fmin_base, min_comb, opts.order))
@@ -418,10 +445,7 @@ pub fn analyze(
             (f1 >= fmin_base
                 && f2 >= fmin_base
                 && min_combination_cpd(f1, f2, opts.order) >= min_comb)
-                .then(|| Candidate {
-                    fit: normalise_pair(fit),
-                    seed_cpd: f,
-                })
+                .then(|| Candidate::new(normalise_pair(fit), f))
         })
         .collect();
     candidates.extend(from_relations);
@@ -440,10 +464,7 @@ pub fn analyze(
                 (f1 >= fmin_base
                     && f2 >= fmin_base
                     && min_combination_cpd(f1, f2, opts.order) >= min_comb)
-                    .then(|| Candidate {
-                        fit: normalise_pair(fit),
-                        seed_cpd: f,
-                    })
+                    .then(|| Candidate::new(normalise_pair(fit), f))
             })
             .collect();
         candidates.extend(refined);
@@ -462,8 +483,48 @@ pub fn analyze(
             break;
         }
     }
+    // The leading candidates compared at their best order up to `max_order` (linear fits at the
+    // refined frequencies): a strongly non-sinusoidal lightcurve (a state near the separatrix, a
+    // high SNR) is not represented at order 4 by the true lattice or a wrong one, and the
+    // comparison at order 4 is then a toss-up.
+    let lead = kept.len().min(HIGH_ORDER_CANDIDATES);
+    let best_order = |f: [f64; 2]| -> Option<(f64, usize)> {
+        (2..=opts.max_order)
+            .filter(|&order| min_combination_cpd(f[0], f[1], order) >= min_comb)
+            .filter_map(|order| {
+                let layout = Layout::new(data, order, &f);
+                let p = layout.n_linear() + 2;
+                if data.len() < HIGH_ORDER_POINTS_PER_PARAMETER * p {
+                    return None;
+                }
+                model::chi2_at(data, &layout, &f).map(|c| (super::bic(c, data.len(), p), order))
+            })
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+    };
+    let mut lead_kept: Vec<Candidate> = kept
+        .drain(..lead)
+        .collect::<Vec<_>>()
+        .into_par_iter()
+        .map(|mut c| {
+            let f = [c.fit.freqs_cpd[0], c.fit.freqs_cpd[1]];
+            if let Some((b, o)) = best_order(f)
+                && b < c.rank_bic
+            {
+                c.rank_bic = b;
+                c.best_order = o;
+            }
+            c
+        })
+        .collect();
+    // The leading candidates' rank BIC is at most their order-`order` BIC, which is at most every
+    // later candidate's: the whole list stays sorted.
+    lead_kept.sort_by(|a, b| a.rank_bic.total_cmp(&b.rank_bic));
+    let best_high_order = lead_kept.first().map(|c| c.best_order);
+    lead_kept.append(&mut kept);
+    let kept = lead_kept;
     let two = kept.first().and_then(|best| {
-        (2..=opts.order)
+        let top = best_high_order.unwrap_or(opts.order).max(opts.order);
+        (2..=top)
             .filter_map(|order| fit(data, &best.fit.freqs_cpd, order, true).ok())
             .filter(|f| min_combination_cpd(f.freqs_cpd[0], f.freqs_cpd[1], f.order) >= min_comb)
             .map(normalise_pair)
@@ -480,7 +541,7 @@ pub fn analyze(
         .into_iter()
         .map(|c| Candidate {
             fit: red(c.fit),
-            seed_cpd: c.seed_cpd,
+            ..c
         })
         .collect();
     Ok(Analysis {
@@ -500,9 +561,15 @@ pub fn analyze(
         global_evaluations,
         lines: found_lines,
         relation_lattices: relations,
-        alias_offsets_cpd: lines::alias_offsets(data),
+        alias_offsets_cpd,
     })
 }
+
+/// Leading candidates compared at their best order up to `max_order`.
+const HIGH_ORDER_CANDIDATES: usize = 4;
+/// A higher order is tried only with at least this many points per parameter (below it the
+/// linear fit of a gapped series is ill-conditioned and its BIC unreliable).
+const HIGH_ORDER_POINTS_PER_PARAMETER: usize = 6;
 
 /// Relation lattices that seed fits.
 const RELATION_CANDIDATES: usize = 8;

@@ -49,6 +49,10 @@ pub const MAX_SIDELOBES: usize = 16;
 /// leakage is not an alias. (Daily aliases +-1, +-2 c/d are flagged without this test.)
 pub const SIDELOBE_POWER_FACTOR: f64 = 3.0;
 
+/// The default noise window spans at least this many resolution elements: enough samples of the
+/// local noise outside the peak's own element (2 of them) for a stable median.
+pub const NOISE_WINDOW_MIN_RESOLUTIONS: f64 = 16.0;
+
 /// Options of [`find_peaks`].
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PeakOptions {
@@ -66,11 +70,13 @@ pub struct PeakOptions {
 
 impl PeakOptions {
     /// Defaults for a series of span `T`: resolution `1/T`, a noise window of 2 c/d (+-1 c/d, the
-    /// daily aliases' distance), `min_snr` 4, 20 peaks, alias tolerance = resolution.
+    /// daily aliases' distance) or [`NOISE_WINDOW_MIN_RESOLUTIONS`] resolution elements, whichever
+    /// is wider (a run of hours resolves only tens of c/d), `min_snr` 4, 20 peaks, alias tolerance
+    /// = resolution.
     pub fn for_span(span_days: f64) -> PeakOptions {
         PeakOptions {
             resolution_cpd: 1.0 / span_days,
-            noise_window_cpd: 2.0,
+            noise_window_cpd: 2f64.max(NOISE_WINDOW_MIN_RESOLUTIONS / span_days),
             min_snr: 4.0,
             max_peaks: 20,
             alias_tolerance_cpd: None,
