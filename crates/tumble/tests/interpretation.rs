@@ -814,7 +814,9 @@ fn interpret_bases_reads_changes_of_basis() {
         "{}",
         truth.reading.description
     );
-    // Every basis kept has both frequencies >= fmin (f1 - 2 f2 < 0 is dropped).
-    assert!(!all.iter().any(|b| b.basis == "f1 - 2 f2, f2"));
-    assert!(all.iter().all(|b| b.g1_cpd >= 0.1 && b.g2_cpd >= 0.1));
+    // f1 - 2 f2 < 0 is flipped, not dropped: -(f1 - 2 f2) spans the same lattice.
+    let flipped: Vec<_> = all.iter().filter(|b| b.basis == "f1 - 2 f2, f2").collect();
+    assert!(!flipped.is_empty(), "the flipped basis is read");
+    assert!(flipped.iter().all(|b| rel(b.g1_cpd, 2.0 * f2 - f1) < 1e-12));
+    assert!(all.iter().all(|b| b.g1_cpd > 0.0 && b.g2_cpd > 0.0));
 }

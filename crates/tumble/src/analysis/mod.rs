@@ -21,7 +21,7 @@ mod rank;
 
 pub use rank::{
     CommonLines, HALF_LINE_SNR, INDISTINGUISHABLE_DCHI2, MisfitDetail, RankOptions,
-    SUPERLATTICE_PENALTY, state_misfit,
+    SUPERLATTICE_PENALTY, plausible, state_misfit,
 };
 
 use rayon::prelude::*;
@@ -97,8 +97,8 @@ pub struct RankedReading {
     /// Lower is better (see [`rank`](self)): the content misfit; comparable between readings with
     /// the same `refined`.
     pub score: f64,
-    /// Whether the score compares phases on the full grid (the best readings), or amplitudes on
-    /// the coarse grid.
+    /// Whether the score is from the full grid with a local refinement (the best readings), or
+    /// from the coarse first stage.
     pub refined: bool,
     /// Whether the reading is of an index-2 superlattice of the term lattice.
     pub superlattice: bool,
@@ -225,7 +225,7 @@ pub fn analyze(
             if d < -crate::tolerances::FIT_BIC_STRONG_EVIDENCE {
                 verdict = Verdict::OnePeriod;
                 notes.push(format!(
-                    "a single period of {:.4} d (base {f_slow:.5} c/d, below the lowest frequency searched, {:.5} c/d) fits better than every period in range (BIC lower by {:.1}): the strongest lines are its window aliases; with a free zero point per block it is constrained only by the slopes and curvature within the blocks",
+                    "a single period of {:.4} d (base {f_slow:.5} c/d, below the lowest frequency searched, {:.5} c/d) fits better than every period in range (BIC lower by {:.1}): the lines in range are its harmonics or window aliases; with a free zero point per block it is constrained only by the slopes and curvature within the blocks, so treat it with caution",
                     1.0 / slow_fit.freqs_cpd[0],
                     fit.fmin_cpd,
                     -d
@@ -279,14 +279,20 @@ pub fn analyze(
     })
 }
 
-/// The best single-period fit at a slow window-alias partner `|f - o|` of the strongest lines
-/// (below the searched range), if any: the alternative a free zero point per block hides.
+/// The best single-period fit at a slow frequency below the searched range that the strongest
+/// lines point to (a line there itself, or a window-alias partner `|f - o|`), if any: the
+/// alternative a free zero point per block hides.
 fn slow_alias_alternative(data: &FitData, fit: &Analysis) -> Option<(f64, fitting::Fit)> {
     let res = 1.0 / data.span_days();
     let mut best: Option<(f64, fitting::Fit)> = None;
     for line in fit.lines.iter().take(SLOW_ALIAS_LINES) {
-        for &o in &fit.alias_offsets_cpd {
-            let g = (line.freq_cpd - o).abs();
+        // The line itself when it is below the searched range, and its window-alias partners.
+        let partners = std::iter::once(line.freq_cpd).chain(
+            fit.alias_offsets_cpd
+                .iter()
+                .map(|o| (line.freq_cpd - o).abs()),
+        );
+        for g in partners {
             if !(g >= 0.5 * res && g < fit.fmin_cpd) {
                 continue;
             }
@@ -295,7 +301,7 @@ fn slow_alias_alternative(data: &FitData, fit: &Analysis) -> Option<(f64, fittin
                 if base < 0.5 * res {
                     continue;
                 }
-                for order in 1..=SLOW_ALIAS_MAX_ORDER {
+                for order in SLOW_ALIAS_ORDERS {
                     if let Ok(f) = fitting::fit(data, &[base], order, true)
                         && f.freqs_cpd[0] < fit.fmin_cpd
                         && best.as_ref().is_none_or(|b| f.bic < b.1.bic)
@@ -311,8 +317,8 @@ fn slow_alias_alternative(data: &FitData, fit: &Analysis) -> Option<(f64, fittin
 
 /// Strongest lines whose slow alias partners are tried.
 const SLOW_ALIAS_LINES: usize = 2;
-/// Highest order of the slow single-period alternative.
-const SLOW_ALIAS_MAX_ORDER: usize = 4;
+/// Orders of the slow single-period alternative (a sinusoid, a double wave, a richer curve).
+const SLOW_ALIAS_ORDERS: [usize; 3] = [1, 2, 4];
 
 /// A basis to read: integer columns in fit coordinates divided by `scale` (1, or 2 for an index-2
 /// superlattice).
@@ -493,7 +499,7 @@ fn readings_of(
     } else {
         SUPERLATTICE_PENALTY
     };
-    let stage = |out: &mut [RankedReading], phases: bool| {
+    let stage = |out: &mut [RankedReading], refine: bool| {
         let misfits: Vec<Option<f64>> = out
             .par_iter()
             .map(|r| {
@@ -503,18 +509,27 @@ fn readings_of(
                     r.reading.p_phi_l_days,
                     r.reading.p_psi_days,
                     &opts.rank,
-                    phases,
+                    refine,
                 )
                 .map(|d| d.chi2)
             })
             .collect();
         for (r, m) in out.iter_mut().zip(misfits) {
             r.score = m.unwrap_or(f64::INFINITY) + if r.superlattice { penalty } else { 0.0 };
-            r.refined = phases;
+            r.refined = refine;
         }
         out.sort_by(|a, b| a.score.total_cmp(&b.score));
     };
-    // Coarse amplitudes for all, then phases on the full grid for the best.
+    // Readings that cannot make the strongest lines at low order are not simulated.
+    out.retain(|r| {
+        rank::plausible(
+            &common,
+            r.reading.mode,
+            r.reading.p_phi_l_days,
+            r.reading.p_psi_days,
+        )
+    });
+    // The coarse grid for all, then the full grid with a local refinement for the best.
     stage(&mut out, false);
     let k = opts.rank.refined_readings.min(out.len());
     stage(&mut out[..k], true);

@@ -9,7 +9,9 @@
 //! ([`crate::ls_ellipsoid`]) over the unknowns that do not change the frequencies: the shape (each
 //! with its own `x`, from the inverse problem), the aspect of M, the phase angle and the Sun's
 //! position angle; a grid of them, then a Nelder-Mead refinement of the best nodes. The initial
-//! attitude only moves the lines' phases, so amplitudes are compared.
+//! attitude (the precession angle and the time origin) only translates the torus,
+//! `c_nm -> c_nm e^{i(n alpha + m beta)}`: the lines' complex amplitudes are compared with the best
+//! translation, so the relative phases of the lines count as well as their amplitudes.
 //!
 //! # One set of lines for every reading
 //!
@@ -73,25 +75,35 @@ pub const COMMON_POINTS_PER_LINE: usize = 6;
 pub struct RankOptions {
     /// `(b/a, c/b)` of the grid shapes.
     pub shapes: Vec<[f64; 2]>,
+    /// `(b/a, c/b)` of the coarse first stage's shapes.
+    pub coarse_shapes: Vec<[f64; 2]>,
     pub aspects_deg: Vec<f64>,
     pub phases_deg: Vec<f64>,
     pub sun_position_angles_deg: Vec<f64>,
     /// Relative model error of a predicted amplitude.
     pub model_error: f64,
-    /// Readings refined (phases, full grid) after the coarse amplitude stage.
+    /// Readings refined (full grid and local refinement) after the coarse stage.
     pub refined_readings: usize,
 }
 
 impl Default for RankOptions {
     fn default() -> Self {
         let mut shapes = Vec::new();
-        for b in [0.45, 0.65, 0.85] {
-            for cb in [0.5, 0.75, 0.95] {
+        // b/a from elongated to near-oblate, c/b from flat to near-prolate.
+        for b in [0.45, 0.65, 0.85, 0.95] {
+            for cb in [0.35, 0.6, 0.85] {
                 shapes.push([b, cb]);
+            }
+        }
+        let mut coarse_shapes = Vec::new();
+        for b in [0.5, 0.75, 0.95] {
+            for cb in [0.4, 0.8] {
+                coarse_shapes.push([b, cb]);
             }
         }
         RankOptions {
             shapes,
+            coarse_shapes,
             aspects_deg: vec![10.0, 30.0, 50.0, 70.0, 90.0],
             phases_deg: vec![10.0, 35.0],
             sun_position_angles_deg: vec![0.0, 90.0],
@@ -293,6 +305,54 @@ const NUISANCE_HI: Nuisance = [0.98, 0.98, 90.0, 70.0, 720.0];
 const LABEL_MAX_N: i64 = 8;
 const LABEL_MAX_M: i64 = 16;
 
+/// Whether a state can plausibly make the data's strongest lines: each of the
+/// [`PLAUSIBLE_LINES`] strongest detected common lines must be one of the state's allowed lines of
+/// low order in the convention where psi circulates (the limits below). An ellipsoid puts its
+/// power into low orders (the long axis at `2 f_phi`, the roll at `2 f_psi`, and their near
+/// combinations); a reading that needs a high harmonic for one of the strongest lines is not worth
+/// simulating.
+pub fn plausible(common: &CommonLines, mode: Mode, p_phi_l_days: f64, p_psi_days: f64) -> bool {
+    let (f_phi_l, f_psi) = (1.0 / p_phi_l_days, 1.0 / p_psi_days);
+    let mut idx: Vec<usize> = (0..common.freqs_cpd.len())
+        .filter(|&k| {
+            let (a, s) = common.amps[k];
+            s.is_finite() && a > PLAUSIBLE_SNR * s
+        })
+        .collect();
+    idx.sort_by(|&a, &b| common.amps[b].0.total_cmp(&common.amps[a].0));
+    idx.truncate(PLAUSIBLE_LINES);
+    let freqs: Vec<f64> = idx.iter().map(|&k| common.freqs_cpd[k]).collect();
+    labels(mode, f_phi_l, f_psi, &freqs)
+        .iter()
+        .enumerate()
+        .all(|(i, l)| match l {
+            None => false,
+            Some((n, m)) => {
+                // m in the circulating convention: m_L (LAM) or m_S = m_L - n_L (SAM).
+                let mc = match mode {
+                    Mode::Lam => *m,
+                    Mode::Sam => m - n,
+                };
+                let (max_n, max_m) = if i == 0 {
+                    (PLAUSIBLE_FIRST_MAX_N, PLAUSIBLE_FIRST_MAX_M)
+                } else {
+                    (PLAUSIBLE_MAX_N, PLAUSIBLE_MAX_M)
+                };
+                n.abs() <= max_n && mc.abs() <= max_m
+            }
+        })
+}
+
+/// Strongest lines checked by [`plausible`], their detection threshold and the largest orders:
+/// the strongest line within `|n| <= 2`, `|m| <= 4` (the long axis's `2 f_phi`, the roll's
+/// `2 f_psi`, their sums, or `f_phi` at a large phase angle), the next ones within 4 and 8.
+pub const PLAUSIBLE_LINES: usize = 3;
+pub const PLAUSIBLE_SNR: f64 = 5.0;
+pub const PLAUSIBLE_FIRST_MAX_N: i32 = 2;
+pub const PLAUSIBLE_FIRST_MAX_M: i32 = 4;
+pub const PLAUSIBLE_MAX_N: i32 = 4;
+pub const PLAUSIBLE_MAX_M: i32 = 8;
+
 /// The `(n_L, m_L)` of each common line under a state: the combination `n f_phi_L + m f_psi`
 /// equal to the line's frequency (to rounding: both are exact combinations of the fitted bases),
 /// if the mode allows it.
@@ -380,8 +440,11 @@ fn predict(
 const PREDICT_N_PHI: usize = 16;
 const PREDICT_N_PSI: usize = 64;
 
-/// Nelder-Mead evaluations of the local refinement of each refined grid node.
+/// Nelder-Mead evaluations of the local refinement of each refined grid node (160 evaluations at
+/// three nodes gave the same reduced-harness rates as 100 at two).
 const REFINE_EVALUATIONS: usize = 100;
+/// Initial Nelder-Mead steps in `(b/a, c/b, aspect, phase, Sun position angle)`.
+const REFINE_STEPS: Nuisance = [0.08, 0.08, 12.0, 10.0, 30.0];
 /// Grid nodes refined.
 const REFINE_NODES: usize = 2;
 /// Grid of the torus translation `(alpha, beta)` of the phase comparison, per axis.
@@ -400,12 +463,6 @@ fn variances(common: &CommonLines, model_abs: &[f64], s: f64, eps: f64) -> Vec<f
             sig * sig + e * e
         })
         .collect()
-}
-
-/// Amplitude-only misfit and scale.
-fn amplitude_chi2(common: &CommonLines, model: &[Complex64], eps: f64) -> (f64, f64) {
-    let m_abs: Vec<f64> = model.iter().map(|c| c.norm()).collect();
-    best_scale_chi2(&common.amps, &m_abs, eps)
 }
 
 /// Complex misfit with the best torus translation `(alpha, beta)` and scale: the model's lines
@@ -507,16 +564,17 @@ fn phase_chi2(
     (best.0, best.3)
 }
 
-/// The best match of a state's predicted lines (module docs). With `phases`, the complex lines
-/// are compared (with the best torus translation) on the full grid with a local refinement;
-/// without, the amplitudes only on a coarse grid (the cheap first stage of the ranking).
+/// The best match of a state's predicted lines (module docs): the complex lines compared with
+/// the best torus translation. With `refine`, on the full grid of [`RankOptions`] with a local
+/// refinement of the best nodes; without, on a coarse grid of aspects and one phase angle (the
+/// cheap first stage of the ranking).
 pub fn state_misfit(
     common: &CommonLines,
     mode: Mode,
     p_phi_l_days: f64,
     p_psi_days: f64,
     opts: &RankOptions,
-    phases: bool,
+    refine: bool,
 ) -> Option<MisfitDetail> {
     let f_phi_l = 1.0 / p_phi_l_days;
     let f_psi = 1.0 / p_psi_days;
@@ -525,14 +583,8 @@ pub fn state_misfit(
     }
     let labels = labels(mode, f_phi_l, f_psi, &common.freqs_cpd);
     let eps = opts.model_error;
-    let score = |model: &[Complex64]| -> (f64, f64) {
-        if phases {
-            phase_chi2(common, &labels, model, eps)
-        } else {
-            amplitude_chi2(common, model, eps)
-        }
-    };
-    let (aspects, phs, pas): (&[f64], &[f64], &[f64]) = if phases {
+    let score = |model: &[Complex64]| -> (f64, f64) { phase_chi2(common, &labels, model, eps) };
+    let (aspects, phs, pas): (&[f64], &[f64], &[f64]) = if refine {
         (
             &opts.aspects_deg,
             &opts.phases_deg,
@@ -542,7 +594,12 @@ pub fn state_misfit(
         (&COARSE_ASPECTS_DEG, &COARSE_PHASES_DEG, &COARSE_SUN_PA_DEG)
     };
     let mut nodes: Vec<(f64, Nuisance)> = Vec::new();
-    for &[b, cb] in &opts.shapes {
+    let shapes = if refine {
+        &opts.shapes
+    } else {
+        &opts.coarse_shapes
+    };
+    for &[b, cb] in shapes {
         let Some(shape) = shape_state(mode, p_phi_l_days, p_psi_days, b, cb) else {
             continue;
         };
@@ -558,20 +615,17 @@ pub fn state_misfit(
     }
     nodes.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut best: Option<(f64, Nuisance)> = nodes.first().copied();
-    if phases {
+    if refine {
+        // The shape is refined with the geometry (measured on the reduced harness: refining the
+        // geometry alone at the grid's shapes ranks the truth first in 56% of tumblers, with the
+        // shape 68%).
         for &(c0, nu0) in nodes.iter().take(REFINE_NODES) {
             let f = |nu: &Nuisance| {
                 shape_state(mode, p_phi_l_days, p_psi_days, nu[0], nu[1])
                     .and_then(|sh| predict(&sh, &labels, [nu[2], nu[3], nu[4]]))
                     .map_or(f64::INFINITY, |m| score(&m).0)
             };
-            let (c, nu) = nelder_mead(
-                f,
-                nu0,
-                c0,
-                [0.08, 0.08, 12.0, 10.0, 30.0],
-                REFINE_EVALUATIONS,
-            );
+            let (c, nu) = nelder_mead(f, nu0, c0, REFINE_STEPS, REFINE_EVALUATIONS);
             if best.is_none_or(|b| c < b.0) {
                 best = Some((c, nu));
             }
@@ -604,32 +658,32 @@ const COARSE_PHASES_DEG: [f64; 1] = [25.0];
 const COARSE_SUN_PA_DEG: [f64; 1] = [45.0];
 
 /// A plain Nelder-Mead minimisation from `x0` (value `f0`) with initial steps `step`.
-fn nelder_mead(
-    f: impl Fn(&Nuisance) -> f64,
-    x0: Nuisance,
+fn nelder_mead<const D: usize>(
+    f: impl Fn(&[f64; D]) -> f64,
+    x0: [f64; D],
     f0: f64,
-    step: [f64; 5],
+    step: [f64; D],
     max_evals: usize,
-) -> (f64, Nuisance) {
-    let mut simplex: Vec<(f64, Nuisance)> = vec![(f0, x0)];
-    for k in 0..5 {
+) -> (f64, [f64; D]) {
+    let mut simplex: Vec<(f64, [f64; D])> = vec![(f0, x0)];
+    for k in 0..D {
         let mut x = x0;
         x[k] += step[k];
         simplex.push((f(&x), x));
     }
-    let mut evals = 5;
+    let mut evals = D;
     while evals < max_evals {
         simplex.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let mut centroid = [0.0; 5];
-        for (_, x) in &simplex[..5] {
-            for k in 0..5 {
-                centroid[k] += x[k] / 5.0;
+        let mut centroid = [0.0; D];
+        for (_, x) in &simplex[..D] {
+            for k in 0..D {
+                centroid[k] += x[k] / D as f64;
             }
         }
-        let worst = simplex[5];
-        let along = |t: f64| -> Nuisance {
-            let mut y = [0.0; 5];
-            for k in 0..5 {
+        let worst = simplex[D];
+        let along = |t: f64| -> [f64; D] {
+            let mut y = [0.0; D];
+            for k in 0..D {
                 y[k] = centroid[k] + t * (worst.1[k] - centroid[k]);
             }
             y
@@ -641,20 +695,20 @@ fn nelder_mead(
             let xe = along(-2.0);
             let fe = f(&xe);
             evals += 1;
-            simplex[5] = if fe < fr { (fe, xe) } else { (fr, xr) };
-        } else if fr < simplex[4].0 {
-            simplex[5] = (fr, xr);
+            simplex[D] = if fe < fr { (fe, xe) } else { (fr, xr) };
+        } else if fr < simplex[D - 1].0 {
+            simplex[D] = (fr, xr);
         } else {
             let xc = along(0.5);
             let fc = f(&xc);
             evals += 1;
             if fc < worst.0 {
-                simplex[5] = (fc, xc);
+                simplex[D] = (fc, xc);
             } else {
                 let best = simplex[0].1;
                 for v in simplex.iter_mut().skip(1) {
-                    let mut y = [0.0; 5];
-                    for k in 0..5 {
+                    let mut y = [0.0; D];
+                    for k in 0..D {
                         y[k] = best[k] + 0.5 * (v.1[k] - best[k]);
                     }
                     *v = (f(&y), y);

@@ -341,13 +341,25 @@ pub fn analyze(
         .collect();
     single_candidates.sort_by(|a, b| a.bic.total_cmp(&b.bic));
     dedupe(&mut single_candidates, res);
+    // Each of the best candidates at its best order by the BIC of the linear fit at its refined
+    // frequency (cheap), then Levenberg-Marquardt at that order only.
     let single = single_candidates
         .iter()
         .take(SINGLE_REFIT)
-        .flat_map(|c| {
-            (1..=opts.single_max_order)
-                .filter_map(|order| fit(data, &c.freqs_cpd, order, true).ok())
-                .collect::<Vec<_>>()
+        .collect::<Vec<_>>()
+        .par_iter()
+        .filter_map(|c| {
+            let f = c.freqs_cpd[0];
+            let order = (1..=opts.single_max_order)
+                .filter_map(|order| {
+                    let layout = Layout::new(data, order, &[f]);
+                    let p = layout.n_linear() + 1;
+                    model::chi2_at(data, &layout, &[f])
+                        .map(|x| (super::bic(x, data.len(), p), order))
+                })
+                .min_by(|a, b| a.0.total_cmp(&b.0))?
+                .1;
+            fit(data, &c.freqs_cpd, order, true).ok()
         })
         .filter(|f| f.freqs_cpd[0] >= fmin_base)
         .min_by(|a, b| a.bic.total_cmp(&b.bic))
@@ -566,14 +578,13 @@ pub fn analyze(
 }
 
 /// The search keeps only two-period solutions whose terms are at least this many resolution
-/// elements apart (`|a f1 + b f2|` over the design's term differences), twice the threshold of a
-/// single fit: a pair of bases with a shorter combination makes a lattice so dense that its extra
-/// points sit within a resolution element of the true lines and fit them by leakage (an index-2
-/// superlattice of the true lattice with a spurious short vector then wins by the BIC). Measured
-/// on the reduced harness (100 cases, seed 1): 0.5 (the fit's own threshold) finds the true
-/// lattice in 70% of the strong tumblers, 1.0 in 72%, 1.5 in 68% (it also rejects true lattices
-/// with a short vector, whose lines blend).
-pub const SEARCH_MIN_COMBINATION_RESOLUTIONS: f64 = 1.0;
+/// elements apart (`|a f1 + b f2|` over the design's term differences), the threshold of a single
+/// fit. A larger one (1.0) would guard against dense lattices whose extra points fit the true lines
+/// by leakage, but it also rejects true pairs closer than a resolution element: 'Oumuamua's
+/// (0.126, 0.135)/h of Fraser et al. (2018) is one. Measured on the reduced harness (100 cases,
+/// seed 1): 0.5 finds the true lattice in 70% of the strong tumblers, 1.0 in 72%, 1.5 in 68%, one
+/// case apart of about 50 (a 2% step), within the noise of the measurement.
+pub const SEARCH_MIN_COMBINATION_RESOLUTIONS: f64 = FIT_MIN_COMBINATION_RESOLUTIONS;
 
 /// Leading candidates compared at their best order up to `max_order`.
 const HIGH_ORDER_CANDIDATES: usize = 4;
