@@ -111,15 +111,15 @@ pub struct AnalyzeArgs {
 }
 
 /// The series and where it came from.
-struct Loaded {
-    t_days: Vec<f64>,
-    mag: Vec<f64>,
-    err: Option<Vec<f64>>,
-    block: Vec<usize>,
-    fit_offset: Vec<bool>,
-    time_scale: String,
-    notes: Vec<String>,
-    blocks_json: Value,
+pub(crate) struct Loaded {
+    pub(crate) t_days: Vec<f64>,
+    pub(crate) mag: Vec<f64>,
+    pub(crate) err: Option<Vec<f64>>,
+    pub(crate) block: Vec<usize>,
+    pub(crate) fit_offset: Vec<bool>,
+    pub(crate) time_scale: String,
+    pub(crate) notes: Vec<String>,
+    pub(crate) blocks_json: Value,
 }
 
 fn is_alcdef(path: &Path) -> Result<bool> {
@@ -342,7 +342,15 @@ fn reading_json(r: &BasisReading) -> Value {
     v
 }
 
-pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
+/// The series, its fit data and the analysis options, every flag checked before any work.
+pub(crate) struct Prepared {
+    pub loaded: Loaded,
+    pub data: FitData,
+    pub options: AnalysisOptions,
+}
+
+/// Check the flags, load the series and build the analysis options (shared with `invert`).
+pub(crate) fn prepare(args: &AnalyzeArgs) -> Result<Prepared> {
     if let Some(f) = args.fmax_per_hour
         && !(f.is_finite() && f > 0.0)
     {
@@ -374,7 +382,6 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
     let loaded = load(args)?;
     let fit_data = FitData::new(&loaded.t_days, &loaded.mag, loaded.err.as_deref())?
         .with_groups(&loaded.block, &loaded.fit_offset)?;
-    ensure_dir(&args.out)?;
     let opts = SearchOptions {
         order: args.order,
         fmax_cpd: args.fmax_per_hour.map(|f| 24.0 * f),
@@ -402,6 +409,22 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
     };
     // The options are checked before any work (an invalid range fails here, not after the fit).
     analysis_opts.validate()?;
+    Ok(Prepared {
+        loaded,
+        data: fit_data,
+        options: analysis_opts,
+    })
+}
+
+pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
+    let Prepared {
+        loaded,
+        data: fit_data,
+        options: analysis_opts,
+    } = prepare(args)?;
+    ensure_dir(&args.out)?;
+    let axis_ratios = analysis_opts.interpret.axis_ratios;
+    let nominal = analysis_opts.interpret.nominal_semi_axes_km;
     let bar = Bar::new("two-period search");
     let report: Report = tumble::analysis::analyze(&fit_data, &analysis_opts, &bar)?;
     bar.finish();

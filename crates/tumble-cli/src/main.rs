@@ -30,6 +30,7 @@ mod analyze_cmd;
 mod csvio;
 mod html;
 mod identify_cmd;
+mod invert_cmd;
 mod observe_cmd;
 mod plot;
 mod progress_bar;
@@ -41,6 +42,7 @@ mod spectrum_cmd;
 mod spin;
 use analyze_cmd::{AnalyzeArgs, run_analyze};
 use identify_cmd::{IdentifyArgs, run_identify};
+use invert_cmd::{InvertArgs, run_invert};
 use observe_cmd::{ObserveArgs, run_observe};
 use recovery_cmd::{RecoveryArgs, run_recovery};
 use reproduce_cmd::{ReproduceArgs, run_reproduce};
@@ -74,6 +76,9 @@ enum Command {
     /// Analyze a lightcurve (ALCDEF or CSV): one- and two-period Fourier fits, spectra, and the
     /// physical readings of the two base frequencies; report.html, plots, summary.json.
     Analyze(AnalyzeArgs),
+    /// Physical-model inversion: fit a tumbling (or principal-axis) Lommel-Seeliger ellipsoid to
+    /// the photometry, seeded by the blind analysis (solutions.json, scenarios, plots, report.html).
+    Invert(InvertArgs),
     /// Injection and recovery: random tumblers and principal-axis controls, observed as observers
     /// do, analysed blind, scored against the truth (cases.csv, summary.md, recovery curves).
     Recovery(RecoveryArgs),
@@ -99,6 +104,7 @@ fn main() -> ExitCode {
         Command::Analyze(args) => run_analyze(&args),
         Command::Simulate(args) => run_simulate(&args),
         Command::Recovery(args) => run_recovery(&args),
+        Command::Invert(args) => run_invert(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

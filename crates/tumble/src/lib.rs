@@ -25,6 +25,7 @@ pub mod elliptic;
 pub mod fitting;
 pub mod geometry;
 pub mod interpretation;
+pub mod inversion;
 pub mod lattice;
 pub mod ls_ellipsoid;
 pub mod observing;

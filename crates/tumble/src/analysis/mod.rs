@@ -106,8 +106,21 @@ pub struct RankedReading {
     pub basis: String,
     pub g1_cpd: f64,
     pub g2_cpd: f64,
+    /// The best ellipsoid and geometry of the ranking's comparison (a start for
+    /// [`crate::inversion`]); `None` when no grid node could be evaluated.
+    pub model: Option<ReadingModel>,
     #[serde(flatten)]
     pub reading: Reading,
+}
+
+/// The shape and geometry at which a reading's simulated lines matched the data best.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct ReadingModel {
+    pub b_over_a: f64,
+    pub c_over_a: f64,
+    pub aspect_deg: f64,
+    pub phase_deg: f64,
+    pub sun_position_angle_deg: f64,
 }
 
 /// What the data say about the rotation.
@@ -474,6 +487,7 @@ fn readings_of(
                 basis: label.clone(),
                 g1_cpd: fs[0],
                 g2_cpd: fs[1],
+                model: None,
                 reading,
             });
         }
@@ -500,7 +514,7 @@ fn readings_of(
         SUPERLATTICE_PENALTY
     };
     let stage = |out: &mut [RankedReading], refine: bool| {
-        let misfits: Vec<Option<f64>> = out
+        let misfits: Vec<Option<rank::MisfitDetail>> = out
             .par_iter()
             .map(|r| {
                 state_misfit(
@@ -511,12 +525,19 @@ fn readings_of(
                     &opts.rank,
                     refine,
                 )
-                .map(|d| d.chi2)
             })
             .collect();
         for (r, m) in out.iter_mut().zip(misfits) {
-            r.score = m.unwrap_or(f64::INFINITY) + if r.superlattice { penalty } else { 0.0 };
+            r.score = m.as_ref().map_or(f64::INFINITY, |d| d.chi2)
+                + if r.superlattice { penalty } else { 0.0 };
             r.refined = refine;
+            r.model = m.map(|d| ReadingModel {
+                b_over_a: d.shape[0],
+                c_over_a: d.shape[1],
+                aspect_deg: d.aspect_deg,
+                phase_deg: d.phase_deg,
+                sun_position_angle_deg: d.sun_position_angle_deg,
+            });
         }
         out.sort_by(|a, b| a.score.total_cmp(&b.score));
     };

@@ -324,6 +324,21 @@ impl FitData {
         &self.group
     }
 
+    /// Per block: whether its zero point is free (relative photometry).
+    pub fn zero_point_fitted(&self) -> &[bool] {
+        &self.fitted
+    }
+
+    /// Magnitudes centred by block (the block means of [`FitData::mag`] removed), the fit's `y`.
+    pub fn centred_mag(&self) -> &[f64] {
+        &self.y
+    }
+
+    /// Times relative to [`FitData::t_ref_days`].
+    pub fn t_rel_days(&self) -> &[f64] {
+        &self.t
+    }
+
     /// Whether the data carry errors (weights) or are unweighted.
     pub fn has_errors(&self) -> bool {
         self.has_errors
