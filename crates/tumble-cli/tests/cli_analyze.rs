@@ -4,12 +4,10 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use assert_cmd::Command;
 use serde_json::Value;
 
-fn tumble() -> Command {
-    Command::cargo_bin("tumble").expect("binary built")
-}
+mod common;
+use common::{simulate_and_observe, tumble};
 
 fn shared(rel: &str) -> Option<PathBuf> {
     let p = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/")).join(rel);
@@ -83,34 +81,7 @@ end_days = 12.0
 step_minutes = 10.0
 "#
     );
-    let s = dir.path().join("s.toml");
-    fs::write(&s, scenario).unwrap();
-    let sim = dir.path().join("sim");
-    let o = tumble()
-        .args(["simulate"])
-        .arg(&s)
-        .arg("--out")
-        .arg(&sim)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let obs = dir.path().join("obs.csv");
-    let o = tumble()
-        .arg("observe")
-        .arg(sim.join("lightcurve.csv"))
-        .arg("--out")
-        .arg(&obs)
-        .args([
-            "--seed",
-            &seed.to_string(),
-            "--noise-mag",
-            "0.01",
-            "--drop-fraction",
-            "0.2",
-        ])
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let obs = simulate_and_observe(dir.path(), &scenario, seed, 0.01, 0.2);
     let axes = format!("{a},{b},{c}");
     let j = analyze_json(&obs, &dir.path().join("an"), &["--semi-axes-km", &axes]);
     assert_eq!(j["single_period_rejected"], true, "{mode}");

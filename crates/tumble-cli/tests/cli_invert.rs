@@ -5,12 +5,10 @@
 use std::fs;
 use std::path::Path;
 
-use assert_cmd::Command;
 use serde_json::Value;
 
-fn tumble() -> Command {
-    Command::cargo_bin("tumble").unwrap()
-}
+mod common;
+use common::{simulate_and_observe, tumble};
 
 fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = fs::read_to_string(path).unwrap();
@@ -55,34 +53,7 @@ end_days = 8.0
 step_minutes = 10.0
 "#
     );
-    let s = dir.path().join("s.toml");
-    fs::write(&s, scenario).unwrap();
-    let sim = dir.path().join("sim");
-    let o = tumble()
-        .arg("simulate")
-        .arg(&s)
-        .arg("--out")
-        .arg(&sim)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let obs = dir.path().join("obs.csv");
-    let o = tumble()
-        .arg("observe")
-        .arg(sim.join("lightcurve.csv"))
-        .arg("--out")
-        .arg(&obs)
-        .args([
-            "--seed",
-            "4",
-            "--noise-mag",
-            "0.01",
-            "--drop-fraction",
-            "0.2",
-        ])
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let obs = simulate_and_observe(dir.path(), &scenario, 4, 0.01, 0.2);
     let out = dir.path().join("inv");
     let o = tumble()
         .arg("invert")
