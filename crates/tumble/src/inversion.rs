@@ -122,9 +122,17 @@ pub const PHASE_MAX_DEG: f64 = 150.0;
 impl ModelParams {
     /// The spin state (an error when the periods are not admissible for the shape and mode).
     pub fn state(&self) -> Result<SpinState, InversionError> {
+        Ok(self
+            .unphased_state()?
+            .with_initial_phi(Convention::L, self.phi0_rad))
+    }
+
+    /// The state before its precession angle is set: what the rotation and the shape fix (the
+    /// inverse problem), shared by models that differ only in the attitude or the geometry.
+    fn unphased_state(&self) -> Result<SpinState, InversionError> {
         let body = Body::from_semi_axes_km([1.0, self.b_over_a, self.c_over_a])
             .map_err(|e| InversionError::Model(e.to_string()))?;
-        let st = match self.model {
+        match self.model {
             RotationModel::Tumbler(mode) => {
                 SpinState::from_periods_l(&body, mode, self.p_phi_l_days, self.p_psi_days)
             }
@@ -132,8 +140,7 @@ impl ModelParams {
                 SpinState::from_omega(&body, [0.0, 0.0, 2.0 * PI / self.p_phi_l_days])
             }
         }
-        .map_err(|e| InversionError::Model(e.to_string()))?;
-        Ok(st.with_initial_phi(Convention::L, self.phi0_rad))
+        .map_err(|e| InversionError::Model(e.to_string()))
     }
 
     /// The fixed geometry.
@@ -227,9 +234,17 @@ pub fn pole_separation_deg(a: &ModelParams, b: &ModelParams) -> Option<(f64, f64
 }
 
 /// Model magnitudes `-2.5 log10 I` (no zero point) at times `t_days` (from the data's reference
-/// time), closed-form Lommel-Seeliger. `None` where the body is dark (no lit and visible area).
+/// time), closed-form Lommel-Seeliger. An error where the body is dark (no lit and visible area).
 pub fn model_mag(params: &ModelParams, t_days: &[f64]) -> Result<Vec<f64>, InversionError> {
-    let state = params.state()?;
+    model_mag_in(params, &params.state()?, t_days)
+}
+
+/// [`model_mag`] with the state given (it must be `params.state()`).
+fn model_mag_in(
+    params: &ModelParams,
+    state: &SpinState,
+    t_days: &[f64],
+) -> Result<Vec<f64>, InversionError> {
     let Geometry::Fixed { observer, sun } = params.geometry()? else {
         return Err(InversionError::Model("not a fixed geometry".into()));
     };
@@ -316,7 +331,12 @@ impl InversionData {
 
     /// Whitened residuals with the zero points solved exactly; `None` if the model fails.
     fn residuals(&self, p: &ModelParams) -> Option<Vec<f64>> {
-        let m = model_mag(p, &self.t_days).ok()?;
+        self.residuals_in(p, &p.state().ok()?)
+    }
+
+    /// [`InversionData::residuals`] with the state given (it must be `p.state()`).
+    fn residuals_in(&self, p: &ModelParams, state: &SpinState) -> Option<Vec<f64>> {
+        let m = model_mag_in(p, state, &self.t_days).ok()?;
         let mut sw = vec![0.0; self.n_classes];
         let mut swr = vec![0.0; self.n_classes];
         for (((&c, &w), &y), &mm) in self.class.iter().zip(&self.weight).zip(&self.mag).zip(&m) {
@@ -472,10 +492,19 @@ fn jacobian(
     jac: &mut DMatrix<f64>,
 ) -> Option<()> {
     let h = fd_steps(x, data.span_days);
+    // Steps in the rotation or the shape (indices 0-3) solve the inverse problem again; steps in
+    // the attitude and the geometry share the state of `x` (only its precession angle is set).
+    let base = from_vector(model, x).unphased_state().ok()?;
     for (col, &k) in free.iter().enumerate() {
         let mut xp = *x;
         xp[k] += h[k];
-        let rp = data.residuals(&from_vector(model, &xp))?;
+        let p = from_vector(model, &xp);
+        let rp = if k <= 3 {
+            data.residuals(&p)?
+        } else {
+            let state = base.clone().with_initial_phi(Convention::L, p.phi0_rad);
+            data.residuals_in(&p, &state)?
+        };
         for (i, (a, b)) in rp.iter().zip(r).enumerate() {
             jac[(i, col)] = (a - b) / h[k];
         }
