@@ -13,8 +13,8 @@ use tumble::fitting::FitData;
 use tumble::geometry::PositionTable;
 use tumble::inversion::{
     EphemerisInput, Inversion, InversionData, InversionOptions, MODEL_CHOICE_DELTA_BIC,
-    ModelVerdict, PeriodProfiles, RotationModel, Seed, Solution, invert, lattice_seeds,
-    seeds_from_report,
+    ModelVerdict, PeriodProfiles, RotationModel, Seed, Solution, alternative_seeds, invert,
+    lattice_seeds, seeds_from_report,
 };
 use tumble::scattering::{HapkeParams, ScatteringLaw};
 
@@ -95,6 +95,16 @@ pub struct InvertArgs {
     /// that the ranked readings leave out.
     #[arg(long, conflicts_with = "analysis")]
     pub lattice_seeds: bool,
+    /// Also seed the best K readings of each lattice next to the analysis's adopted one (its
+    /// next two two-period candidates and the pairs of its four strongest lines, each ranked as
+    /// the analysis ranks its own): for data whose best pair is an alias of the truth. 0 turns them off.
+    #[arg(
+        long,
+        value_name = "K",
+        default_value_t = 0,
+        conflicts_with = "analysis"
+    )]
+    pub alternative_seeds: usize,
     /// Seeds from a prior `tumble analyze` summary (its ranked readings) instead of running the
     /// analysis again.
     #[arg(long, value_name = "SUMMARY.json")]
@@ -474,6 +484,16 @@ pub fn run_invert(args: &InvertArgs) -> Result<()> {
             let mut seeds = seeds_from_report(&report, args.seeds);
             if args.lattice_seeds {
                 seeds.extend(lattice_seeds(&report, data.span_days()));
+            }
+            if args.alternative_seeds > 0 {
+                let bar = Bar::new("alternative lattices");
+                seeds.extend(alternative_seeds(
+                    analysed,
+                    &report,
+                    args.alternative_seeds,
+                    &bar,
+                )?);
+                bar.finish();
             }
             (Some(report), seeds)
         }

@@ -1,6 +1,7 @@
 //! Injection and recovery of the physical-model inversion through the harness's campaigns:
 //! `cargo run --release --example inversion_recovery -- CASES SEED [relative|calibrated]
-//! [lattice]` (`lattice` adds [`tumble::inversion::lattice_seeds`] to the ranked readings). Each case is a
+//! [lattice] [K]` (`lattice` adds [`tumble::inversion::lattice_seeds`] to the ranked readings, `K`
+//! the best K readings of each alternative lattice, [`tumble::inversion::alternative_seeds`]). Each case is a
 //! harness campaign (tumbler or principal-axis control, rendered by the facet render with
 //! Lommel-Seeliger scattering, 0.02 mag noise); the blind analysis seeds the inversion (phase
 //! angle known) and the best solution is scored against the truth: mode, both periods within
@@ -24,6 +25,8 @@ fn main() {
     let seed: u64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1);
     let relative = args.get(3).is_some_and(|s| s == "relative");
     let with_lattice = args.get(4).is_some_and(|s| s == "lattice");
+    // Ranked readings per alternative lattice (`alternative_seeds`), 0 for none.
+    let per_alternative: usize = args.get(5).and_then(|s| s.parse().ok()).unwrap_or(0);
     let opts = RecoveryOptions {
         seed,
         patterns: vec![Pattern::Campaign],
@@ -48,11 +51,21 @@ fn main() {
         if with_lattice {
             seeds.extend(tumble::inversion::lattice_seeds(&rep, fd.span_days()));
         }
+        seeds.extend(
+            tumble::inversion::alternative_seeds(&fd, &rep, per_alternative, &NoProgress).unwrap(),
+        );
         let true_rank = rep.readings_ranked.iter().position(|r| {
             Some(r.reading.mode) == c.mode
                 && (r.reading.p_phi_l_days / c.p_phi_l_days - 1.0).abs() < 0.01
                 && (r.reading.p_psi_days / c.p_psi_days - 1.0).abs() < 0.01
         });
+        let seeded = c.mode.is_none()
+            || seeds.iter().any(|s| {
+                s.model == RotationModel::Tumbler(c.mode.unwrap())
+                    && (s.p_phi_l_days / c.p_phi_l_days - 1.0).abs() < 0.01
+                    && (s.p_psi_days / c.p_psi_days - 1.0).abs() < 0.01
+            });
+        let n_seeds = seeds.len();
         let data = InversionData::from_fit_data(&fd).unwrap();
         let iopts = InversionOptions {
             phase_deg: Some(c.phase_deg),
@@ -138,7 +151,7 @@ fn main() {
             g
         };
         println!(
-            "{i:3} {} N={} T={:.0} truth {} x={:.2} P=({:.4},{:.4}) b={:.2} c={:.2} asp={:.0} pa={:.0} ph={:.0} | fit {:.0}/{:.0} {} P=({:.4},{:.4}) z=({:.1},{:.1}) db={:.3} dc={:.3} pole {:.1}/{:.1} chi2r {:.2} sols {} dBIC(T-PA) {:?} {:.1}s rank {:?} truth-start dchi2 {:.1} pole {:.1}; kept best pole {:.1} {}",
+            "{i:3} {} N={} T={:.0} truth {} x={:.2} P=({:.4},{:.4}) b={:.2} c={:.2} asp={:.0} pa={:.0} ph={:.0} | fit {:.0}/{:.0} {} P=({:.4},{:.4}) z=({:.1},{:.1}) db={:.3} dc={:.3} pole {:.1}/{:.1} chi2r {:.2} sols {} dBIC(T-PA) {:?} {:.1}s rank {:?} truth-start dchi2 {:.1} pole {:.1}; kept best pole {:.1} seeds {} seeded {} {}",
             c.photometry.name(),
             fd.len(),
             fd.span_days(),
@@ -170,6 +183,8 @@ fn main() {
             t_chi2,
             t_pole,
             kept_pole,
+            n_seeds,
+            seeded,
             if good { "OK" } else { "MISS" }
         );
     }

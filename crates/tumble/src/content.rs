@@ -6,7 +6,7 @@
 //! The attitude factors as `R(t) = Rz(phi_L(t)) K(t)` with `K = Rx(theta_L) Rz(psi_L) P^-1`
 //! periodic in `P_psi` (theta_L librates with `P_psi/2` or `P_psi`; psi_L circulates once per
 //! `P_psi` in LAM and librates in SAM), and `phi_L(t) = 2 pi f_phi_L t + p(t)` with `p` periodic in
-//! `P_psi` (CONVENTIONS.md). So
+//! `P_psi` (docs/CONVENTIONS.md). So
 //!
 //! `R(t) = Rz(2 pi f_phi_L t) Q(t)`, `Q(t) = Rz(-2 pi f_phi_L t) R(t)` periodic in `P_psi`,
 //!

@@ -149,7 +149,8 @@ impl PositionTable {
     /// Parse JPL Horizons VECTORS text output: the records between `$$SOE` and `$$EOE`, in the
     /// text layout (a line with the JD, then a line with X Y Z or `X = .. Y = .. Z = ..`, then
     /// optional `VX`/`LT` lines, which are skipped) or the CSV layout (`JD, date, X, Y, Z, ...` on
-    /// one line). Positions in km (`Output units : KM...`) are converted to AU.
+    /// one line). Positions in km (`Output units : KM...`) are converted to AU. A header whose
+    /// `Coordinate systm` is not ecliptic (an equatorial table) is refused.
     pub fn from_horizons(name: &str, text: &str) -> Result<PositionTable, GeometryError> {
         let perr = |line: usize, reason: String| GeometryError::Parse {
             file: name.to_string(),
@@ -164,6 +165,26 @@ impl PositionTable {
                     .is_some_and(|u| u.trim_start().to_ascii_uppercase().starts_with("KM"))
         });
         let unit = if km { 1.0 / 149_597_870.700 } else { 1.0 };
+        // The geometry is ecliptic J2000: an equatorial table would be read without complaint
+        // and turn every pole by the obliquity, so a header that names another system is refused.
+        for (idx, raw) in text.lines().enumerate() {
+            let l = raw.trim_start();
+            if l.starts_with("$$SOE") {
+                break;
+            }
+            if l.starts_with("Coordinate systm")
+                && let Some(system) = l.split_once(':').map(|(_, v)| v.trim())
+                && !system.to_ascii_lowercase().contains("ecliptic")
+            {
+                return Err(perr(
+                    idx + 1,
+                    format!(
+                        "the coordinate system is {system:?}: tumble reads ecliptic J2000 \
+                         vectors (Horizons: Reference plane ECLIPTIC)"
+                    ),
+                ));
+            }
+        }
         let numbers = |s: &str| -> Vec<f64> {
             s.replace(['=', ','], " ")
                 .split_whitespace()
@@ -432,7 +453,8 @@ impl Geometry {
     ///   the observer is put in the X-Z plane, `o = (sin aspect, 0, cos aspect)`;
     /// - `phase_rad`: the phase angle (Sun-body-observer), in [0, pi);
     /// - `sun_position_angle_rad`: the Sun's position angle about the line of sight, measured from
-    ///   the sky projection of M towards `o x M` (for M along the line of sight, from +X towards +Y).
+    ///   the sky projection of M towards `o x M`; for M along the line of sight, where M has no
+    ///   projection, from +X towards `o x X`: +Y at aspect 0, -Y at aspect 180 deg.
     pub fn from_angles(
         aspect_rad: f64,
         phase_rad: f64,
@@ -533,6 +555,19 @@ mod tests {
         let c =
             PositionTable::from_horizons("km", &format!("Output units    : KM-S\n{km}")).unwrap();
         assert!((c.position_au[0][0] - 1.2).abs() < 1e-9);
+        // The header's coordinate system: ecliptic is read, equatorial refused at its line.
+        let ecl = format!("Reference frame : ICRF\nCoordinate systm: Ecliptic of J2000.0\n{csv}");
+        assert!(PositionTable::from_horizons("ecl", &ecl).is_ok());
+        let eq = format!(
+            "Reference frame : ICRF\nCoordinate systm: Earth Mean Equator and Equinox of Reference Epoch\n{csv}"
+        );
+        match PositionTable::from_horizons("eq", &eq) {
+            Err(GeometryError::Parse { line, reason, .. }) => {
+                assert_eq!(line, 2);
+                assert!(reason.contains("Equator"), "{reason}");
+            }
+            other => panic!("an equatorial table was accepted: {other:?}"),
+        }
     }
 
     #[test]

@@ -284,7 +284,7 @@ pub struct SolvedReading {
     /// Sorted semi-axes `a >= b >= c`, km (a = 1 km for a grid shape).
     pub semi_axes_km: [f64; 3],
     pub shape_source: ShapeSource,
-    /// State variable of CONVENTIONS.md: 0 principal-axis rotation, -> 1 the separatrix.
+    /// State variable of docs/CONVENTIONS.md: 0 principal-axis rotation, -> 1 the separatrix.
     pub x: f64,
     /// Elliptic parameter m = k^2 (not the modulus).
     pub k2: f64,

@@ -1152,18 +1152,7 @@ pub fn seeds_from_report(report: &crate::analysis::Report, max: usize) -> Vec<Se
         .readings_ranked
         .iter()
         .take(max)
-        .map(|r| {
-            let m = r.model.as_ref();
-            Seed {
-                model: RotationModel::Tumbler(r.reading.mode),
-                p_phi_l_days: r.reading.p_phi_l_days,
-                p_psi_days: r.reading.p_psi_days,
-                b_over_a: m.map_or(0.7, |m| m.b_over_a),
-                c_over_a: m.map_or(0.45, |m| m.c_over_a),
-                aspect_deg: m.map_or(60.0, |m| m.aspect_deg),
-                sun_position_angle_deg: m.map_or(0.0, |m| m.sun_position_angle_deg),
-            }
-        })
+        .map(seed_of_reading)
         .collect();
     // The single period and its double: a single Fourier fit of an ellipsoid's double-peaked
     // lightcurve often settles on half the rotation period.
@@ -1184,6 +1173,59 @@ pub fn seeds_from_report(report: &crate::analysis::Report, max: usize) -> Vec<Se
         }
     }
     out
+}
+
+/// A ranked reading as a seed, with the shape and geometry its ranking found.
+fn seed_of_reading(r: &crate::analysis::RankedReading) -> Seed {
+    let m = r.model.as_ref();
+    Seed {
+        model: RotationModel::Tumbler(r.reading.mode),
+        p_phi_l_days: r.reading.p_phi_l_days,
+        p_psi_days: r.reading.p_psi_days,
+        b_over_a: m.map_or(0.7, |m| m.b_over_a),
+        c_over_a: m.map_or(0.45, |m| m.c_over_a),
+        aspect_deg: m.map_or(60.0, |m| m.aspect_deg),
+        sun_position_angle_deg: m.map_or(0.0, |m| m.sun_position_angle_deg),
+    }
+}
+
+/// Seeds from the lattices next to the analysis's adopted one
+/// ([`crate::analysis::alternative_readings`] with its default neighbours: the next two
+/// two-period candidates and the pairs of the four strongest lines), the best `per_lattice` ranked readings of each. When the adopted pair is an alias of
+/// the truth, none of its readings (nor its [`lattice_seeds`]) is the truth; the physical model
+/// then judges the neighbours' best readings too. Duplicates of one another are dropped (not of
+/// other seeds: the screening merges those).
+pub fn alternative_seeds(
+    data: &crate::fitting::FitData,
+    report: &crate::analysis::Report,
+    per_lattice: usize,
+    progress: &dyn Progress,
+) -> Result<Vec<Seed>, crate::analysis::AnalysisError> {
+    if per_lattice == 0 {
+        return Ok(Vec::new());
+    }
+    let alts = crate::analysis::alternative_readings(
+        data,
+        report,
+        &crate::analysis::AnalysisOptions::default(),
+        &crate::analysis::AlternativeOptions::default(),
+        progress,
+    )?;
+    let mut out: Vec<Seed> = Vec::new();
+    for lattice in &alts {
+        for r in lattice.readings.iter().take(per_lattice) {
+            let s = seed_of_reading(r);
+            let dup = out.iter().any(|o| {
+                o.model == s.model
+                    && (o.p_phi_l_days / s.p_phi_l_days - 1.0).abs() < 1e-6
+                    && (o.p_psi_days / s.p_psi_days - 1.0).abs() < 1e-6
+            });
+            if !dup {
+                out.push(s);
+            }
+        }
+    }
+    Ok(out)
 }
 
 /// Largest integer coefficient of the lattice seeds ([`lattice_seeds`]).

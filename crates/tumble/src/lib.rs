@@ -5,7 +5,7 @@
 //! manifestations in the lightcurves of asteroids and bare cometary nuclei*.
 //!
 //! Conventions (frames, the L- and S-conventions for Euler angles, units) are fixed in
-//! `CONVENTIONS.md` of the project; the short version:
+//! `docs/CONVENTIONS.md`; the short version:
 //! - quantities are per unit mass (`I/mu`, `E/mu`, `M/mu`), lengths in km, time in days, angles in
 //!   radians;
 //! - the elliptic parameter is always **m = k^2**, never the modulus k;

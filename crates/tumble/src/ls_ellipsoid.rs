@@ -16,7 +16,7 @@
 //! observer in body coordinates. (The formula does not need `a >= b >= c`; it holds for positive
 //! semi-axes in any order along x, y, z.)
 //!
-//! # Derivation (the project's `LS_ELLIPSOID.md`, checked, then simplified)
+//! # Derivation (after Muinonen & Lumme 2015, checked against quadrature, then simplified)
 //!
 //! **Affine map.** Put `x = A u` with `u` on the unit sphere. The ellipsoid's outward normal at
 //! `A n` is `A^-1 n / N`, `N = |A^-1 n|`, and its area element is `dA = abc N dOmega` (Nanson:

@@ -13,7 +13,7 @@ use tumble::dynamics::{Body, Convention, Mode, SpinState};
 const PHI_ABS_TOL_RAD: f64 = 1e-13;
 const PHI_REL_TOL: f64 = 32.0 * f64::EPSILON;
 
-/// `M/Ia` of the convention (Ia = I_l for L, I_s for S; CONVENTIONS.md), rad/day.
+/// `M/Ia` of the convention (Ia = I_l for L, I_s for S; docs/CONVENTIONS.md), rad/day.
 fn phi_rate(state: &SpinState, conv: Convention) -> f64 {
     let [i_l, _, i_s] = state.body().moments_km2();
     state.momentum_km2_per_day() / if conv == Convention::L { i_l } else { i_s }

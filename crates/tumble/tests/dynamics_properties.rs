@@ -120,7 +120,7 @@ proptest! {
         }
     }
 
-    /// The ratio P_psi/P_phi grows monotonically with x (CONVENTIONS.md), which the inverse
+    /// The ratio P_psi/P_phi grows monotonically with x (docs/CONVENTIONS.md), which the inverse
     /// problem's bisection relies on.
     #[test]
     fn ratio_monotone_in_x(axes in shape(), mode in mode(), x in 0.0f64..0.99, dx in 1e-4f64..0.01) {
@@ -492,7 +492,7 @@ fn bad_input_errors() {
 }
 
 /// The two conventions describe one attitude: the L-angles extracted from the attitude matrix
-/// (CONVENTIONS.md formulas on R P) equal the closed-form L-angles, and likewise for S, at many
+/// (docs/CONVENTIONS.md formulas on R P) equal the closed-form L-angles, and likewise for S, at many
 /// times and both branches.
 #[test]
 fn closed_form_angles_match_attitude_extraction() {

@@ -622,3 +622,78 @@ fn lambert_and_hapke_bodies_are_fitted_with_their_law_on_facets() {
         assert!((best.params.c_over_a - p.c_over_a).abs() <= 0.05);
     }
 }
+
+/// When the analysis adopts an alias of the truth's pair, neither its ranked readings nor the
+/// lattice seeds of its pair hold the truth, and the alternative lattices' readings do. The case is
+/// the recovery harness's campaign 25 of seed 3 (a LAM whose best two-period fit pairs a line
+/// with a slow alias: `(0.086, 0.578)` c/d against the truth's `(0.347, 0.228)`), found so in
+/// the inversion's injection and recovery run. The truth's reading counts as seeded within 1% in
+/// both periods (readings of one lattice differ by integer combinations, far more than that).
+#[test]
+fn alternative_lattices_seed_the_truth_when_the_adopted_pair_is_an_alias() {
+    use tumble::inversion::{alternative_seeds, lattice_seeds};
+    use tumble::recovery::{LawKind, Pattern, Photometry, RecoveryOptions, draw_case, observe};
+    let opts = RecoveryOptions {
+        seed: 3,
+        patterns: vec![Pattern::Campaign],
+        noise_mag: [0.02, 0.02],
+        ..RecoveryOptions::default()
+    };
+    let mut c = draw_case(&opts, 25);
+    c.law = LawKind::LommelSeeliger;
+    c.photometry = Photometry::Calibrated;
+    let mode = c.mode.expect("case 25 of seed 3 is a tumbler");
+    let fd = observe(&c).unwrap().fit_data().unwrap();
+    let report = analyze(&fd, &AnalysisOptions::default(), &NoProgress).unwrap();
+    let is_truth = |s: &Seed| {
+        s.model == RotationModel::Tumbler(mode)
+            && (s.p_phi_l_days / c.p_phi_l_days - 1.0).abs() < 0.01
+            && (s.p_psi_days / c.p_psi_days - 1.0).abs() < 0.01
+    };
+    let main = seeds_from_report(&report, 400);
+    let lattice = lattice_seeds(&report, fd.span_days());
+    assert!(
+        !main.iter().chain(&lattice).any(is_truth),
+        "the premise: the adopted pair {:?} is an alias, none of its readings is the truth",
+        report.fit.two.as_ref().map(|f| f.freqs_cpd.clone())
+    );
+    // The alternatives, with the conditional scans: none is the adopted pair, the refined
+    // readings of each best first.
+    let adopted = report.fit.two.as_ref().unwrap().freqs_cpd.clone();
+    let alts = tumble::analysis::alternative_readings(
+        &fd,
+        &report,
+        &AnalysisOptions::default(),
+        &tumble::analysis::AlternativeOptions {
+            scan_minima: 2,
+            ..Default::default()
+        },
+        &NoProgress,
+    )
+    .unwrap();
+    assert!(!alts.is_empty() && alts.len() <= tumble::analysis::MAX_ALTERNATIVE_LATTICES);
+    for a in &alts {
+        let (f, readings) = (&a.pair_cpd, &a.readings);
+        assert!(
+            (f[0] / adopted[0] - 1.0).abs() > 1e-3 || (f[1] / adopted[1] - 1.0).abs() > 1e-3,
+            "{f:?} repeats the adopted pair {adopted:?}"
+        );
+        let refined: Vec<f64> = readings
+            .iter()
+            .filter(|r| r.refined)
+            .map(|r| r.score)
+            .collect();
+        assert!(refined.windows(2).all(|w| w[0] <= w[1]));
+    }
+    let per_lattice = 12;
+    let alt = alternative_seeds(&fd, &report, per_lattice, &NoProgress).unwrap();
+    eprintln!("{} alternative seeds", alt.len());
+    assert!(alt.len() <= per_lattice * tumble::analysis::MAX_ALTERNATIVE_LATTICES);
+    assert!(alt.iter().any(is_truth), "no alternative seed is the truth");
+    // Off means off.
+    assert!(
+        alternative_seeds(&fd, &report, 0, &NoProgress)
+            .unwrap()
+            .is_empty()
+    );
+}

@@ -191,7 +191,7 @@ fn body(semi_axes: [f64; 3]) -> Body {
     Body::from_semi_axes_km(semi_axes).expect("valid body")
 }
 
-/// x of CONVENTIONS.md from the moments and m2e (computed here, not by the library).
+/// x of docs/CONVENTIONS.md from the moments and m2e (computed here, not by the library).
 fn x_of(moments: [f64; 3], m2e: f64) -> (Mode, f64) {
     let [il, ii, is] = moments;
     if m2e < ii {

@@ -292,6 +292,195 @@ pub fn analyze(
     })
 }
 
+/// Most alternative lattices [`alternative_readings`] reads.
+pub const MAX_ALTERNATIVE_LATTICES: usize = 12;
+
+/// Relative agreement of two refitted pairs' frequencies under which they are one alternative.
+const SAME_PAIR_REL: f64 = 1e-3;
+
+/// Grid steps per resolution element `1/T` of the conditional scans.
+const CONDITIONAL_SCAN_STEPS_PER_RESOLUTION: f64 = 4.0;
+/// Order of the conditional scans' fits.
+const CONDITIONAL_SCAN_ORDER: usize = 4;
+/// The conditional scans reach this multiple of the larger adopted frequency (within the
+/// searched range): a component frequency far above both base frequencies would have put its
+/// own line among the strongest.
+const CONDITIONAL_SCAN_REACH: f64 = 3.0;
+/// Most grid points of one conditional scan (coarser steps beyond).
+const CONDITIONAL_SCAN_MAX_POINTS: usize = 4000;
+
+/// One lattice next to the adopted one ([`alternative_readings`]).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct AlternativeLattice {
+    /// The refitted pair of base frequencies, c/d.
+    pub pair_cpd: [f64; 2],
+    /// Its readings, ranked as the adopted lattice's are (best first).
+    pub readings: Vec<RankedReading>,
+}
+
+/// Which neighbours of the adopted lattice [`alternative_readings`] reads.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AlternativeOptions {
+    /// Leading two-period candidates after the best.
+    pub candidates: usize,
+    /// Strongest prewhitened lines whose pairs are read.
+    pub lines: usize,
+    /// Best minima of each conditional scan (0, the default: no scans). The scans cost 10-20 s
+    /// on a 1500-point campaign and are not yet measured by the inversion's injection and
+    /// recovery: off until they are.
+    pub scan_minima: usize,
+}
+
+impl Default for AlternativeOptions {
+    fn default() -> Self {
+        AlternativeOptions {
+            candidates: 2,
+            lines: 4,
+            scan_minima: 0,
+        }
+    }
+}
+
+/// The readings of the lattices next to the adopted one, each ranked as [`analyze`] ranks the
+/// adopted lattice's. The neighbours, in this order:
+/// - the leading two-period candidates after the best;
+/// - the conditional scans: each adopted frequency held while the other runs over the searched
+///   range (up to [`CONDITIONAL_SCAN_REACH`] times the larger one) in steps of
+///   `1/(`[`CONDITIONAL_SCAN_STEPS_PER_RESOLUTION`]` T)`, a linear fit of order
+///   [`CONDITIONAL_SCAN_ORDER`] at each step, and the best BIC minima (at least `1/T` apart) kept:
+///   one frequency of the adopted pair is often right (the strongest lines fix it) while the
+///   search paired it with an alias of the other;
+/// - the pairs of the strongest prewhitened lines (a pair that spans an index-2 sublattice of
+///   the truth's has the truth among its superlattice readings).
+///
+/// Each pair is refitted at the adopted fit's order. The blind analysis reads one lattice, and
+/// when the adopted pair is an alias of the truth every one of its readings is wrong; these are
+/// the physical model's second chances. At most [`MAX_ALTERNATIVE_LATTICES`] lattices. Pairs that do not fit
+/// (degenerate) or repeat the adopted pair or an earlier one are skipped.
+pub fn alternative_readings(
+    data: &FitData,
+    report: &Report,
+    opts: &AnalysisOptions,
+    alt: &AlternativeOptions,
+    progress: &dyn Progress,
+) -> Result<Vec<AlternativeLattice>, AnalysisError> {
+    opts.validate()?;
+    let Some(two) = report.fit.two.as_ref() else {
+        return Ok(Vec::new());
+    };
+    let adopted = [two.freqs_cpd[0], two.freqs_cpd[1]];
+    let mut pairs: Vec<[f64; 2]> = report
+        .fit
+        .candidates
+        .iter()
+        .skip(1)
+        .take(alt.candidates)
+        .map(|c| [c.fit.freqs_cpd[0], c.fit.freqs_cpd[1]])
+        .collect();
+    if alt.scan_minima > 0 {
+        for k in 0..2 {
+            let fixed = adopted[k];
+            for f in conditional_scan(data, &report.fit, fixed, adopted, alt.scan_minima) {
+                pairs.push([fixed.min(f), fixed.max(f)]);
+            }
+        }
+    }
+    let strong: Vec<f64> = report
+        .fit
+        .lines
+        .iter()
+        .take(alt.lines)
+        .map(|l| l.freq_cpd)
+        .collect();
+    for a in 0..strong.len() {
+        for b in a + 1..strong.len() {
+            pairs.push([strong[a].min(strong[b]), strong[a].max(strong[b])]);
+        }
+    }
+    let same = |x: &[f64], y: &[f64]| {
+        let mut u = [x[0], x[1]];
+        let mut v = [y[0], y[1]];
+        u.sort_by(f64::total_cmp);
+        v.sort_by(f64::total_cmp);
+        (u[0] / v[0] - 1.0).abs() < SAME_PAIR_REL && (u[1] / v[1] - 1.0).abs() < SAME_PAIR_REL
+    };
+    let mut seen: Vec<Vec<f64>> = vec![two.freqs_cpd.clone()];
+    let mut out = Vec::new();
+    progress.start(pairs.len() as u64);
+    for f in pairs {
+        progress.advance(1);
+        if out.len() == MAX_ALTERNATIVE_LATTICES {
+            continue;
+        }
+        let Ok(refit) = fitting::fit(data, &f, two.order, true) else {
+            continue;
+        };
+        if seen.iter().any(|s| same(s, &refit.freqs_cpd)) {
+            continue;
+        }
+        seen.push(refit.freqs_cpd.clone());
+        let mut notes = Vec::new();
+        let (_, readings) = readings_of(data, &report.fit, &refit, opts, &mut notes)?;
+        if !readings.is_empty() {
+            out.push(AlternativeLattice {
+                pair_cpd: [refit.freqs_cpd[0], refit.freqs_cpd[1]],
+                readings,
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// The other frequency's best BIC minima with `fixed` held ([`alternative_readings`]), best
+/// first, at least `1/T` apart from one another and from both adopted frequencies.
+fn conditional_scan(
+    data: &FitData,
+    fit: &Analysis,
+    fixed: f64,
+    adopted: [f64; 2],
+    minima: usize,
+) -> Vec<f64> {
+    let res = 1.0 / data.span_days();
+    let lo = fit.fmin_cpd;
+    let hi = fit
+        .fmax_cpd
+        .min(CONDITIONAL_SCAN_REACH * adopted[0].max(adopted[1]));
+    if hi.partial_cmp(&lo) != Some(std::cmp::Ordering::Greater) {
+        return Vec::new();
+    }
+    let step = (res / CONDITIONAL_SCAN_STEPS_PER_RESOLUTION)
+        .max((hi - lo) / CONDITIONAL_SCAN_MAX_POINTS as f64);
+    let n = ((hi - lo) / step).floor() as usize + 1;
+    let bics: Vec<f64> = (0..n)
+        .into_par_iter()
+        .map(|i| {
+            let f = lo + i as f64 * step;
+            fitting::fit(data, &[fixed, f], CONDITIONAL_SCAN_ORDER, false)
+                .map_or(f64::INFINITY, |r| r.bic)
+        })
+        .collect();
+    let mut local: Vec<(f64, f64)> = (0..n)
+        .filter(|&i| {
+            bics[i].is_finite()
+                && (i == 0 || bics[i] <= bics[i - 1])
+                && (i + 1 == n || bics[i] <= bics[i + 1])
+        })
+        .map(|i| (bics[i], lo + i as f64 * step))
+        .collect();
+    local.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut out: Vec<f64> = Vec::new();
+    for (_, f) in local {
+        if out.len() == minima {
+            break;
+        }
+        let far = |g: f64| (f - g).abs() >= res;
+        if far(adopted[0]) && far(adopted[1]) && out.iter().all(|&g| far(g)) {
+            out.push(f);
+        }
+    }
+    out
+}
+
 /// The best single-period fit at a slow frequency below the searched range that the strongest
 /// lines point to (a line there itself, or a window-alias partner `|f - o|`), if any: the
 /// alternative a free zero point per block hides.

@@ -1,7 +1,7 @@
 //! The inverse problem: from two component periods and the shape to the rotation state.
 //!
 //! The ratio `P_psi/P_phi` depends only on `M^2/2E`, i.e. on the state variable x of
-//! CONVENTIONS.md, and grows monotonically from its principal-axis minimum (x = 0) to infinity at
+//! docs/CONVENTIONS.md, and grows monotonically from its principal-axis minimum (x = 0) to infinity at
 //! the separatrix (x -> 1). We solve for x by bisection in `s = ln(x/(1-x))`, which keeps full
 //! relative precision in both x (near principal-axis rotation) and `1 - x` (near the separatrix);
 //! the energy then follows from `P_psi`, since every period scales as `E^{-1/2}` at fixed `M^2/2E`.

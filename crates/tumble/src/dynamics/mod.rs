@@ -1,7 +1,7 @@
 //! Exact torque-free rotation of a rigid triaxial body.
 //!
 //! The solution follows Samarasinha & A'Hearn (1991) and Appendix A of Samarasinha & Mueller, with
-//! the frames and conventions of the project's `CONVENTIONS.md`:
+//! the frames and conventions of `docs/CONVENTIONS.md`:
 //!
 //! - body axes `(l, i, s)` with `I_l <= I_i <= I_s`, inertial `Z` along the angular momentum `M`;
 //! - everything per unit mass: `I` in km^2, `E` in km^2/day^2, `M` in km^2/day, time in days;
@@ -12,7 +12,7 @@
 //!   and the L-convention (`R P = Rz(phi_L) Rx(theta_L) Rz(psi_L)`, body z = long axis).
 //!
 //! `phi` has the closed form `phi(t) = phi(0) + (M/Ia) (t + (c/taudot) [Pi(-n; am tau | m)]_{tau0}^{tau})`
-//! with the constants of the table in `CONVENTIONS.md`, so it is continuous in time and exact at any
+//! with the constants of the table in `docs/CONVENTIONS.md`, so it is continuous in time and exact at any
 //! `t` (no step-by-step quadrature). Its time average gives the component period
 //! `P_phi = 2 pi / <phidot>`, `<phidot> = (M/Ia)(1 + c Pi(-n|m)/K(m))`.
 //!

@@ -20,7 +20,7 @@ pub(crate) struct Gaps {
 struct PhiForm {
     /// `M/Ia`, rad/day.
     rate: f64,
-    /// The dimensionless `c` of the table in CONVENTIONS.md.
+    /// The dimensionless `c` of the table in docs/CONVENTIONS.md.
     c: f64,
     /// `c / taudot`, days.
     c_over_taudot: f64,
@@ -357,7 +357,7 @@ pub(crate) fn classify(body: &Body, m2e: f64) -> Result<(Mode, Gaps), DynamicsEr
     }
 }
 
-/// Gaps of the state at `x` (see CONVENTIONS.md), with `one_minus_x` given separately so that states
+/// Gaps of the state at `x` (see docs/CONVENTIONS.md), with `one_minus_x` given separately so that states
 /// near the separatrix keep full precision.
 pub(crate) fn gaps_from_x(body: &Body, mode: Mode, x: f64, one_minus_x: f64) -> (f64, Gaps) {
     let [i_l, i_i, i_s] = body.moments_km2();
@@ -719,7 +719,7 @@ impl SpinState {
     pub fn momentum_km2_per_day(&self) -> f64 {
         self.momentum
     }
-    /// The state variable x of CONVENTIONS.md: 0 at principal-axis rotation, -> 1 at the separatrix.
+    /// The state variable x of docs/CONVENTIONS.md: 0 at principal-axis rotation, -> 1 at the separatrix.
     pub fn x(&self) -> f64 {
         let g = self.gaps;
         match self.mode {

@@ -6,7 +6,7 @@
 //! Each case is drawn from its own generator, seeded from `(seed, index)` by SplitMix64, so a case
 //! does not depend on the others or on the order in which threads run them ([`draw_case`]):
 //! - **state**: LAM or SAM with equal odds and `x` uniform in `[X_MIN, X_MAX]`
-//!   (CONVENTIONS.md's state variable); or, for a fraction [`RecoveryOptions::control_fraction`] of
+//!   (docs/CONVENTIONS.md's state variable); or, for a fraction [`RecoveryOptions::control_fraction`] of
 //!   the cases, principal-axis rotation about the short axis (a control);
 //! - **shape**: an ellipsoid `1 : b/a : c/a` with `b/a` uniform in `[0.35, 0.97]` and `c/a` uniform
 //!   in `[0.25, 0.97 b/a]`: from near-prolate (`c ~ b`) to near-oblate (`b ~ a`);

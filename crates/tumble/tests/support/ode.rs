@@ -3,7 +3,7 @@
 //! Euler's equations for the body rates plus the attitude kinematics `dR/dt = R hat(W)` (all nine
 //! elements of the body-to-inertial matrix R) are integrated with ode_solvers' Dop853. Nothing here
 //! uses the library: the only inputs are the principal moments, W(0) and R(0). Euler angles and
-//! component periods are extracted from the integrated trajectory exactly as CONVENTIONS.md
+//! component periods are extracted from the integrated trajectory exactly as docs/CONVENTIONS.md
 //! prescribes, so that the closed form can be compared against them.
 
 use ode_solvers::{Dop853, OutputType, SVector, System};
@@ -25,7 +25,7 @@ pub const IDX_R33: usize = 11;
 /// Index of R31 (= (R P)_33 = cos theta_L = M_l/M) in [`State`].
 pub const IDX_R31: usize = 9;
 
-/// The cyclic permutation of CONVENTIONS.md: `R P` has columns (i, s, l).
+/// The cyclic permutation of docs/CONVENTIONS.md: `R P` has columns (i, s, l).
 pub const P_L: Mat3 = [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
 
 /// Euler-angle convention, mirrored locally so this module stays independent of the library.
@@ -195,7 +195,7 @@ pub fn convention_matrix(r: &Mat3, conv: Conv) -> Mat3 {
     }
 }
 
-/// (phi, theta, psi) from R exactly as CONVENTIONS.md: theta = acos(R33), psi = atan2(R31, R32),
+/// (phi, theta, psi) from R exactly as docs/CONVENTIONS.md: theta = acos(R33), psi = atan2(R31, R32),
 /// phi = atan2(R13, -R23); phi and psi in (-pi, pi].
 pub fn euler_from_matrix(r: &Mat3, conv: Conv) -> [f64; 3] {
     let q = convention_matrix(r, conv);
