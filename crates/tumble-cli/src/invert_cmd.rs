@@ -210,8 +210,10 @@ impl LawArg {
     /// The `[scattering]` table of a scenario.
     fn scenario(self) -> &'static str {
         match self {
-            LawArg::LommelSeeliger => "law = \"lommel-seeliger\"",
-            LawArg::Lambert => "law = \"lambert\"",
+            // The albedo the inversion fitted with (the scenario's default is 1): the flux
+            // column then matches the model too, not only the magnitudes.
+            LawArg::LommelSeeliger => "law = \"lommel-seeliger\"\nw = 0.1",
+            LawArg::Lambert => "law = \"lambert\"\nalbedo = 0.1",
             LawArg::HapkeC => "law = \"hapke\"\npreset = \"C-type\"",
             LawArg::HapkeS => "law = \"hapke\"\npreset = \"S-type\"",
         }

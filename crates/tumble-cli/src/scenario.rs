@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 use tumble::dynamics::{Body, Convention, Mode, SpinState};
 use tumble::geometry::{EphemerisGeometry, Geometry, PositionTable};
 use tumble::rendering::RenderPath;
-use tumble::scattering::{HapkeParams, ScatteringLaw};
+use tumble::scattering::{HapkeParams, ScatteringError, ScatteringLaw};
 use tumble::shapes::Mesh;
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -113,10 +113,15 @@ fn yes() -> bool {
     true
 }
 
+fn default_law() -> String {
+    "hapke".into()
+}
+
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ScatteringSpec {
-    /// "lambert", "lommel-seeliger" or "hapke".
+    /// "lambert", "lommel-seeliger" or "hapke" (the default, as for a missing table).
+    #[serde(default = "default_law")]
     pub law: String,
     /// Hapke preset: "C-type" (default) or "S-type"; the fields below override it.
     pub preset: Option<String>,
@@ -251,6 +256,27 @@ impl Scenario {
                 .parse::<Mode>()
                 .context("spin.mode")
         };
+        // Energy keys beside periods or a spin vector would be ignored: refuse them.
+        let energy_keys = [
+            ("energy_km2_per_day2", sp.energy_km2_per_day2.is_some()),
+            ("momentum_km2_per_day", sp.momentum_km2_per_day.is_some()),
+            ("m2e_km2", sp.m2e_km2.is_some()),
+        ];
+        let other_form = [
+            ("p_phi_l_days", sp.p_phi_l_days.is_some()),
+            ("p_psi_l_days", sp.p_psi_l_days.is_some()),
+            ("p_phi_s_days", sp.p_phi_s_days.is_some()),
+            ("p_psi_days", sp.p_psi_days.is_some()),
+            ("omega_rad_per_day", sp.omega_rad_per_day.is_some()),
+        ];
+        if let (Some((e, _)), Some((o, _))) = (
+            energy_keys.iter().find(|k| k.1),
+            other_form.iter().find(|k| k.1),
+        ) {
+            bail!(
+                "spin: {e} and {o} are two state forms; give one (periods, omega_rad_per_day, or energy_km2_per_day2 with momentum_km2_per_day or m2e_km2)"
+            );
+        }
         let state = match (
             sp.p_phi_l_days,
             sp.p_psi_l_days,
@@ -323,6 +349,12 @@ impl Scenario {
                     if !v.is_finite() {
                         bail!("geometry.ephemeris.{name} must be finite, got {v}");
                     }
+                }
+                if e.m_beta_deg.abs() > 90.0 {
+                    bail!(
+                        "geometry.ephemeris.m_beta_deg must be in [-90, 90], got {}",
+                        e.m_beta_deg
+                    );
                 }
                 let read = |p: &PathBuf, name: &str| -> Result<PositionTable> {
                     let file = base_dir.join(p);
@@ -414,7 +446,18 @@ impl Scenario {
                 "scattering.law must be \"lambert\", \"lommel-seeliger\" or \"hapke\", got {other:?}"
             ),
         };
-        law.validate().map_err(|e| anyhow!("scattering: {e}"))?;
+        law.validate().map_err(|e| match e {
+            // The scenario gives this one in degrees: say so in its terms.
+            ScatteringError::OutOfRange {
+                name: "theta_bar_rad",
+                value,
+                ..
+            } => anyhow!(
+                "scattering.theta_bar_deg = {} is out of range: must be in [0, 90) deg",
+                value.to_degrees()
+            ),
+            e => anyhow!("scattering: {e}"),
+        })?;
         match &law {
             ScatteringLaw::Lambert { albedo } => self.scattering.albedo = Some(*albedo),
             ScatteringLaw::LommelSeeliger { w } => self.scattering.w = Some(*w),
@@ -465,7 +508,14 @@ impl Scenario {
         }
 
         // --- render ---
-        let path = match self.render.path.as_deref().unwrap_or("fast") {
+        let path = match self
+            .render
+            .path
+            .as_deref()
+            .unwrap_or("fast")
+            .to_ascii_lowercase()
+            .as_str()
+        {
             "fast" => RenderPath::Fast,
             "exact" => RenderPath::Exact,
             other => bail!("render.path must be \"fast\" or \"exact\", got {other:?}"),

@@ -234,7 +234,31 @@ fn arbitrary_times_from_a_file() {
 #[test]
 fn scenario_errors_name_the_key() {
     let dir = tempfile::tempdir().unwrap();
-    let cases: [(&str, &str, &[&str]); 9] = [
+    let cases: [(&str, &str, &[&str]); 12] = [
+        (
+            "energy beside periods",
+            &ISSUE_SCENARIO.replace(
+                "p_psi_l_days = 0.493",
+                "p_psi_l_days = 0.493\nenergy_km2_per_day2 = 1000.0",
+            ),
+            &["energy_km2_per_day2 and p_phi_l_days are two state forms"],
+        ),
+        (
+            "theta bar in degrees",
+            &ISSUE_SCENARIO.replace(
+                "law = \"lambert\"",
+                "law = \"hapke\"\ntheta_bar_deg = 95.0",
+            ),
+            &["scattering.theta_bar_deg = 95", "[0, 90) deg"],
+        ),
+        (
+            "ecliptic latitude past the pole",
+            &ISSUE_SCENARIO.replace(
+                "observer = [1.0, 0.0, 0.0]    # unit vectors in the inertial frame, +Z along M\nsun = [0.99939083, 0.0348995, 0.0]",
+                "[geometry.ephemeris]\nbody = \"b.txt\"\nobserver = \"o.txt\"\nsun = \"s.txt\"\nepoch_jd = 2458051.5\nm_lambda_deg = 10.0\nm_beta_deg = 200.0",
+            ),
+            &["geometry.ephemeris.m_beta_deg must be in [-90, 90], got 200"],
+        ),
         (
             "tiny step",
             &ISSUE_SCENARIO.replace("step_minutes = 5.0", "step_minutes = 1e-12"),
@@ -296,6 +320,25 @@ fn scenario_errors_name_the_key() {
             "{what}: nothing written"
         );
     }
+    // A [scattering] table without `law` takes the default law (Hapke), as a missing table does;
+    // render.path is read whatever its case.
+    let text = ISSUE_SCENARIO
+        .replace("law = \"lambert\"", "preset = \"S-type\"")
+        .replace("step_minutes = 5.0", "step_minutes = 60.0")
+        + "[render]\npath = \"Fast\"\n";
+    let out = simulate(dir.path(), "defaults.toml", &text);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let resolved =
+        fs::read_to_string(dir.path().join("defaults.toml.out/scenario.resolved.toml")).unwrap();
+    assert!(
+        resolved.contains("law = \"hapke\"") && resolved.contains("preset = \"S-type\""),
+        "{resolved}"
+    );
+    assert!(resolved.contains("path = \"fast\""), "{resolved}");
     // A broken shape file names its line.
     fs::write(dir.path().join("broken.obj"), "v 0 0 0\nv 1 0 x\n").unwrap();
     let text = ISSUE_SCENARIO.replace("kind = \"ellipsoid\"            # or \"obj\" / \"damit\" with path = \"...\"\nsemi_axes_km = [6.0, 5.0, 3.0]", "kind = \"obj\"\npath = \"broken.obj\"");
