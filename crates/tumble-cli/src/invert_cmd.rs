@@ -97,7 +97,8 @@ pub struct InvertArgs {
     pub lattice_seeds: bool,
     /// Also seed the best K readings of each lattice next to the analysis's adopted one (its
     /// next two two-period candidates and the pairs of its four strongest lines, each ranked as
-    /// the analysis ranks its own): for data whose best pair is an alias of the truth. 0 turns them off.
+    /// the analysis ranks its own): for data whose best pair is an alias of the truth. 0 turns
+    /// them off.
     #[arg(
         long,
         value_name = "K",
@@ -492,6 +493,7 @@ pub fn run_invert(args: &InvertArgs) -> Result<()> {
                 seeds.extend(alternative_seeds(
                     analysed,
                     &report,
+                    &options,
                     args.alternative_seeds,
                     &bar,
                 )?);

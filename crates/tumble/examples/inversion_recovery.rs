@@ -52,7 +52,14 @@ fn main() {
             seeds.extend(tumble::inversion::lattice_seeds(&rep, fd.span_days()));
         }
         seeds.extend(
-            tumble::inversion::alternative_seeds(&fd, &rep, per_alternative, &NoProgress).unwrap(),
+            tumble::inversion::alternative_seeds(
+                &fd,
+                &rep,
+                &AnalysisOptions::default(),
+                per_alternative,
+                &NoProgress,
+            )
+            .unwrap(),
         );
         let true_rank = rep.readings_ranked.iter().position(|r| {
             Some(r.reading.mode) == c.mode

@@ -1191,13 +1191,15 @@ fn seed_of_reading(r: &crate::analysis::RankedReading) -> Seed {
 
 /// Seeds from the lattices next to the analysis's adopted one
 /// ([`crate::analysis::alternative_readings`] with its default neighbours: the next two
-/// two-period candidates and the pairs of the four strongest lines), the best `per_lattice` ranked readings of each. When the adopted pair is an alias of
-/// the truth, none of its readings (nor its [`lattice_seeds`]) is the truth; the physical model
-/// then judges the neighbours' best readings too. Duplicates of one another are dropped (not of
-/// other seeds: the screening merges those).
+/// two-period candidates and the pairs of the four strongest lines), ranked with `opts` (those
+/// the analysis ran with), the best `per_lattice` readings of each. When the adopted pair is an
+/// alias of the truth, none of its readings (nor its [`lattice_seeds`]) is the truth; the
+/// physical model then judges the neighbours' best readings too. Readings that repeat one
+/// another are seeded once (not checked against other seeds: the screening merges those).
 pub fn alternative_seeds(
     data: &crate::fitting::FitData,
     report: &crate::analysis::Report,
+    opts: &crate::analysis::AnalysisOptions,
     per_lattice: usize,
     progress: &dyn Progress,
 ) -> Result<Vec<Seed>, crate::analysis::AnalysisError> {
@@ -1207,25 +1209,22 @@ pub fn alternative_seeds(
     let alts = crate::analysis::alternative_readings(
         data,
         report,
-        &crate::analysis::AnalysisOptions::default(),
+        opts,
         &crate::analysis::AlternativeOptions::default(),
         progress,
     )?;
-    let mut out: Vec<Seed> = Vec::new();
+    let mut kept: Vec<&crate::analysis::RankedReading> = Vec::new();
     for lattice in &alts {
         for r in lattice.readings.iter().take(per_lattice) {
-            let s = seed_of_reading(r);
-            let dup = out.iter().any(|o| {
-                o.model == s.model
-                    && (o.p_phi_l_days / s.p_phi_l_days - 1.0).abs() < 1e-6
-                    && (o.p_psi_days / s.p_psi_days - 1.0).abs() < 1e-6
-            });
-            if !dup {
-                out.push(s);
+            if !kept
+                .iter()
+                .any(|k| crate::analysis::same_state(&k.reading, &r.reading))
+            {
+                kept.push(r);
             }
         }
     }
-    Ok(out)
+    Ok(kept.into_iter().map(seed_of_reading).collect())
 }
 
 /// Largest integer coefficient of the lattice seeds ([`lattice_seeds`]).

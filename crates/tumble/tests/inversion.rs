@@ -686,13 +686,20 @@ fn alternative_lattices_seed_the_truth_when_the_adopted_pair_is_an_alias() {
         assert!(refined.windows(2).all(|w| w[0] <= w[1]));
     }
     let per_lattice = 12;
-    let alt = alternative_seeds(&fd, &report, per_lattice, &NoProgress).unwrap();
+    let alt = alternative_seeds(
+        &fd,
+        &report,
+        &AnalysisOptions::default(),
+        per_lattice,
+        &NoProgress,
+    )
+    .unwrap();
     eprintln!("{} alternative seeds", alt.len());
     assert!(alt.len() <= per_lattice * tumble::analysis::MAX_ALTERNATIVE_LATTICES);
     assert!(alt.iter().any(is_truth), "no alternative seed is the truth");
     // Off means off.
     assert!(
-        alternative_seeds(&fd, &report, 0, &NoProgress)
+        alternative_seeds(&fd, &report, &AnalysisOptions::default(), 0, &NoProgress)
             .unwrap()
             .is_empty()
     );

@@ -355,8 +355,8 @@ impl Default for AlternativeOptions {
 ///
 /// Each pair is refitted at the adopted fit's order. The blind analysis reads one lattice, and
 /// when the adopted pair is an alias of the truth every one of its readings is wrong; these are
-/// the physical model's second chances. At most [`MAX_ALTERNATIVE_LATTICES`] lattices. Pairs that do not fit
-/// (degenerate) or repeat the adopted pair or an earlier one are skipped.
+/// the physical model's second chances. At most [`MAX_ALTERNATIVE_LATTICES`] lattices. Pairs
+/// that do not fit (degenerate) or repeat the adopted pair or an earlier one are skipped.
 pub fn alternative_readings(
     data: &FitData,
     report: &Report,
@@ -754,7 +754,8 @@ fn rename_bases(description: &str, label: &str) -> String {
     format!("{description} [basis {label}]")
 }
 
-fn same_state(a: &Reading, b: &Reading) -> bool {
+/// Whether two readings are one state (mode, and both periods to [`SAME_READING_REL`]).
+pub fn same_state(a: &Reading, b: &Reading) -> bool {
     let close = |x: f64, y: f64| (x - y).abs() <= SAME_READING_REL * x.abs().max(y.abs());
     a.mode == b.mode && close(a.p_phi_l_days, b.p_phi_l_days) && close(a.p_psi_days, b.p_psi_days)
 }
