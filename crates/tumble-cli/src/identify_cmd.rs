@@ -5,7 +5,11 @@ use std::path::PathBuf;
 use anyhow::{Context, Result, anyhow, bail};
 use clap::Args;
 use serde_json::{Value, json};
-use tumble::signatures::{BaseFrequencies, Identification, IdentifyOptions, identify};
+use tumble::dynamics::Mode;
+use tumble::signatures::{
+    BaseFrequencies, Identification, IdentifyOptions, ellipsoid_forbids, identify_flagged,
+};
+use tumble::spectra::{Alias, AliasKind};
 
 #[derive(Args)]
 pub struct IdentifyArgs {
@@ -23,6 +27,10 @@ pub struct IdentifyArgs {
     /// Spectral resolution (c/d), normally 1/T; default: from `summary.json` beside the peaks file.
     #[arg(long)]
     pub resolution_cpd: Option<f64>,
+    /// Rotation mode (lam or sam): combinations a triaxial ellipsoid cannot produce in it are
+    /// marked as forbidden.
+    #[arg(long)]
+    pub mode: Option<String>,
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
@@ -51,8 +59,35 @@ pub fn run_identify(args: &IdentifyArgs) -> Result<()> {
                 .and_then(Value::as_f64)
                 .ok_or_else(|| anyhow!("{}: peak {k} has no number {key:?}", args.peaks.display()))
         };
-        peaks.push((get("freq_cpd")?, get("power")?));
+        // The peak finder's alias flag (`tumble spectrum` writes both keys): an alias is not
+        // named as a combination.
+        let alias = match (p.get("alias_of"), p.get("alias_kind")) {
+            (None, _) | (Some(Value::Null), _) => None,
+            (Some(_), kind) => {
+                let parent = get("alias_of")?;
+                let kind: AliasKind = kind
+                    .and_then(|k| serde_json::from_value(k.clone()).ok())
+                    .ok_or_else(|| {
+                        anyhow!(
+                            "{}: peak {k} has alias_of but no valid alias_kind (e.g. \
+                             {{\"Daily\": {{\"cycles_per_day\": 1}}}})",
+                            args.peaks.display()
+                        )
+                    })?;
+                Some(Alias {
+                    parent_freq_cpd: parent,
+                    kind,
+                })
+            }
+        };
+        peaks.push((get("freq_cpd")?, get("power")?, alias));
     }
+    let mode = args
+        .mode
+        .as_deref()
+        .map(|m| m.parse::<Mode>().context("--mode"))
+        .transpose()?;
+    let forbidden = |n_l: i32, m_l: i32| mode.map(|m| ellipsoid_forbids(m, n_l, m_l));
     let p_psi = positive("--p-psi-days", args.p_psi_days)?;
     let f_phi_l = match (args.p_phi_l_days, args.p_phi_s_days) {
         (Some(p), None) => 1.0 / positive("--p-phi-l-days", p)?,
@@ -81,17 +116,20 @@ pub fn run_identify(args: &IdentifyArgs) -> Result<()> {
     if !(resolution.is_finite() && resolution > 0.0) {
         bail!("--resolution-cpd must be positive, got {resolution}");
     }
-    let ids = identify(&peaks, &base, &IdentifyOptions::for_resolution(resolution))?;
+    let ids = identify_flagged(&peaks, &base, &IdentifyOptions::for_resolution(resolution))?;
     if args.json {
         let out: Vec<Value> = ids
             .iter()
             .map(|p| {
                 let ident = match &p.identification {
                     Identification::Named(c) => json!({"kind": "named", "n_l": c.n_l, "m_l": c.m_l, "n_s": c.n_s, "m_s": c.m_s,
-                        "label": c.label.map(|l| format!("{l:?}")), "signature_l": c.description_l, "signature_s": c.description_s}),
+                        "label": c.label.map(|l| format!("{l:?}")), "signature_l": c.description_l, "signature_s": c.description_s,
+                        "forbidden_by_ellipsoid": forbidden(c.n_l, c.m_l)}),
                     Identification::Ambiguous(cs) => json!({"kind": "ambiguous", "candidates": cs.iter().map(|c| json!({
                         "n_l": c.n_l, "m_l": c.m_l, "signature_l": c.description_l, "signature_s": c.description_s})).collect::<Vec<_>>()}),
                     Identification::Unexplained => json!({"kind": "unexplained"}),
+                    Identification::Alias(a) => json!({"kind": "alias", "alias_of": a.parent_freq_cpd,
+                        "alias_kind": serde_json::to_value(a.kind).unwrap_or_default()}),
                 };
                 json!({"freq_cpd": p.freq_cpd, "power": p.power, "relative_power": p.relative_power, "misfit_cpd": p.misfit_cpd, "identification": ident})
             })
@@ -107,7 +145,7 @@ pub fn run_identify(args: &IdentifyArgs) -> Result<()> {
         resolution
     );
     outln!(
-        "{:>11} {:>9}  {:<5} {:<28} {:<28}",
+        "{:>11} {:>9}  {:<5} {:<40} {:<28}",
         "freq [c/d]",
         "rel.power",
         "label",
@@ -118,7 +156,10 @@ pub fn run_identify(args: &IdentifyArgs) -> Result<()> {
         let (label, l, s) = match &p.identification {
             Identification::Named(c) => (
                 c.label.map(|l| format!("{l:?}")).unwrap_or_default(),
-                c.description_l.clone(),
+                match (forbidden(c.n_l, c.m_l), mode) {
+                    (Some(true), Some(m)) => format!("{} (forbidden in {m})", c.description_l),
+                    _ => c.description_l.clone(),
+                },
                 c.description_s.clone(),
             ),
             Identification::Ambiguous(cs) => (
@@ -133,9 +174,22 @@ pub fn run_identify(args: &IdentifyArgs) -> Result<()> {
                 String::new(),
             ),
             Identification::Unexplained => (String::new(), "unexplained".into(), String::new()),
+            Identification::Alias(a) => (
+                String::new(),
+                match a.kind {
+                    AliasKind::Daily { cycles_per_day } => {
+                        format!("alias of {:.5} ({cycles_per_day:+} c/d)", a.parent_freq_cpd)
+                    }
+                    AliasKind::WindowSidelobe { offset_cpd } => format!(
+                        "alias of {:.5} (window {offset_cpd:+.3} c/d)",
+                        a.parent_freq_cpd
+                    ),
+                },
+                String::new(),
+            ),
         };
         outln!(
-            "{:>11.5} {:>9.4}  {:<5} {:<28} {:<28}",
+            "{:>11.5} {:>9.4}  {:<5} {:<40} {:<28}",
             p.freq_cpd,
             p.relative_power,
             label,

@@ -61,31 +61,43 @@ struct Cli {
     command: Command,
 }
 
+// Every subcommand takes `--flag -3` as a value (and so says what is wrong with it), not as an
+// unknown flag.
 #[derive(Subcommand)]
 enum Command {
     /// Regenerate the paper's Section 3 (Tables 1-2, Figures 1-6, report.html) on built-in defaults.
+    #[command(allow_negative_numbers = true)]
     Reproduce(ReproduceArgs),
     /// Name spectral peaks as n/P_phi + m/P_psi in both conventions (the paper's Table 2 labels).
+    #[command(allow_negative_numbers = true)]
     Identify(IdentifyArgs),
     /// Solve a torque-free spin state and print its component periods in both conventions.
+    #[command(allow_negative_numbers = true)]
     Spin(SpinArgs),
     /// Render the lightcurve of a scenario (shape, spin, geometry, scattering law, times).
+    #[command(allow_negative_numbers = true)]
     Simulate(SimulateArgs),
     /// Spectrum of a time series (fft, dirty, clean, lomb-scargle) with peaks and a plot.
+    #[command(allow_negative_numbers = true)]
     Spectrum(SpectrumArgs),
     /// Analyze a lightcurve (ALCDEF or CSV): one- and two-period Fourier fits, spectra, and the
     /// physical readings of the two base frequencies; report.html, plots, summary.json.
+    #[command(allow_negative_numbers = true)]
     Analyze(AnalyzeArgs),
     /// Physical-model inversion: fit a tumbling (or principal-axis) ellipsoid to the photometry,
     /// fixed geometry or an ephemeris, seeded by the blind analysis (solutions.json, scenarios,
     /// plots, report.html).
+    #[command(allow_negative_numbers = true)]
     Invert(Box<InvertArgs>),
     /// Injection and recovery: random tumblers and principal-axis controls, observed as observers
     /// do, analysed blind, scored against the truth (cases.csv, summary.md, recovery curves).
+    #[command(allow_negative_numbers = true)]
     Recovery(RecoveryArgs),
     /// Apply an observing run (nightly windows, random losses, Gaussian noise) to a lightcurve CSV.
+    #[command(allow_negative_numbers = true)]
     Observe(ObserveArgs),
     /// The four rotation states of the paper's Table 1, solved from their L-convention periods.
+    #[command(allow_negative_numbers = true)]
     Table1 {
         /// Print JSON (a list of objects) instead of a table.
         #[arg(long)]

@@ -24,7 +24,7 @@ use tumble::signatures::{
 };
 use tumble::spectra::{
     CleanOptions, FftOptions, FreqGrid, PeakOptions, SumMethod, Taper, clean, dirty_spectrum,
-    fft_power_spectrum, find_peaks,
+    fft_power_spectrum, find_peaks, find_peaks_with_noise,
 };
 use tumble::timeseries::TimeSeries;
 
@@ -226,7 +226,7 @@ fn run_case(k: usize, days: f64, seed: u64) -> Result<CaseResult> {
             max_peaks: 40,
             ..PeakOptions::for_span(ospan)
         };
-        let peaks = find_peaks(&ogrid, &cr.clean_power, None, &opts)?;
+        let peaks = find_peaks_with_noise(&ogrid, &cr.clean_power, &cr.noise_floor(), None, &opts)?;
         let top = peaks.iter().map(|p| p.power).fold(0.0, f64::max);
         peaks
             .iter()
@@ -280,6 +280,12 @@ fn ident_cells(p: &IdentifiedPeak) -> (String, String, String, String) {
             String::new(),
             String::new(),
             "unexplained".into(),
+        ),
+        Identification::Alias(a) => (
+            String::new(),
+            String::new(),
+            String::new(),
+            format!("alias of {:.4} c/d", a.parent_freq_cpd),
         ),
     }
 }

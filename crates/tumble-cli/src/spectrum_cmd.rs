@@ -9,7 +9,7 @@ use serde_json::json;
 use tumble::spectra::{
     CleanOptions, FftOptions, FreqGrid, LombScargleOptions, LsMethod, Peak, PeakOptions, SumMethod,
     Taper, annotate_false_alarm, clean, dirty_spectrum, exponential_false_alarm,
-    fft_power_spectrum, find_peaks, lomb_scargle, spectral_window,
+    fft_power_spectrum, find_peaks_with_noise, lomb_scargle, spectral_window,
 };
 use tumble::timeseries::TimeSeries;
 
@@ -188,6 +188,9 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
         },
         ..LombScargleOptions::default()
     };
+    // CLEAN's peaks are measured against the clean spectrum's noise floor (see
+    // `CleanResult::noise_floor`); the other spectra against themselves.
+    let mut noise_floor: Option<Vec<f64>> = None;
     let (grid, power, amplitude, window, extra_panel): Computed = match args.method {
         Method::Fft => {
             let opts = FftOptions {
@@ -275,6 +278,7 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
                 r.beam_sigma_cpd
             );
             let amp = r.clean_power.iter().map(|v| 2.0 * v.sqrt()).collect();
+            noise_floor = Some(r.noise_floor());
             (
                 r.grid,
                 r.clean_power.clone(),
@@ -348,7 +352,13 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
         .as_ref()
         .or(fft_window.as_ref())
         .map(|(g, p)| (g, p.as_slice()));
-    let mut peaks = find_peaks(&grid, &power, wref, &peak_opts)?;
+    let mut peaks = find_peaks_with_noise(
+        &grid,
+        &power,
+        noise_floor.as_deref().unwrap_or(&power),
+        wref,
+        &peak_opts,
+    )?;
     match args.method {
         Method::LombScargle => annotate_false_alarm(&mut peaks, &series, &grid, &ls_opts),
         Method::Fft | Method::Dirty => {

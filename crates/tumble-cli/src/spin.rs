@@ -183,9 +183,31 @@ fn state_json(state: &SpinState) -> Value {
     })
 }
 
+/// Below this x (the amplitude of the nutation, 0 at the principal axis) a state is reported as
+/// principal-axis rotation: x is computed from M^2/2E and the moments with a few ulps of error.
+const PRINCIPAL_AXIS_X_MAX: f64 = 1e-12;
+
+/// For a principal-axis state (x = 0): the axis (long or short) and the rotation period
+/// `2 pi I / M`, days.
+fn principal_axis(state: &SpinState) -> Option<(&'static str, f64)> {
+    if state.x() > PRINCIPAL_AXIS_X_MAX {
+        return None;
+    }
+    let [l, _, s] = state.body().moments_km2();
+    let (axis, inertia) = match state.mode() {
+        tumble::dynamics::Mode::Lam => ("long", l),
+        tumble::dynamics::Mode::Sam => ("short", s),
+    };
+    Some((
+        axis,
+        std::f64::consts::TAU * inertia / state.momentum_km2_per_day(),
+    ))
+}
+
 pub fn run_spin(args: &SpinArgs) -> Result<()> {
     let body = body_from(args)?;
     let (state, sols) = state_from(args, &body)?;
+    let pa = principal_axis(&state);
     // Whatever form the state came in, say whether its periods are also met in the other mode.
     let sols = sols.unwrap_or_else(|| {
         let p = state.periods();
@@ -194,7 +216,11 @@ pub fn run_spin(args: &SpinArgs) -> Result<()> {
     let other = Some(sols.get(state.mode().other()));
     if args.json {
         let mut v = state_json(&state);
-        if let Some(other) = other {
+        v["principal_axis"] = match pa {
+            Some((axis, period_days)) => json!({"axis": axis, "period_days": period_days}),
+            None => Value::Null,
+        };
+        if let (Some(other), None) = (other, pa) {
             v["other_mode_admissible"] = json!(other.is_ok());
             if args.both {
                 v["other_mode"] = match other {
@@ -206,8 +232,16 @@ pub fn run_spin(args: &SpinArgs) -> Result<()> {
         outln!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(());
     }
+    if let Some((axis, period_days)) = pa {
+        outln!(
+            "principal-axis rotation about the {axis} axis (x = 0), period {period_days:.12} d: \
+             not tumbling. The component periods below are the limit of the {} states next to \
+             it (P_psi and P_phi_L there: the period of a small nutation and of the precession).\n",
+            state.mode()
+        );
+    }
     print_state(&state);
-    if let Some(other) = other {
+    if let (Some(other), None) = (other, pa) {
         match (other, args.both) {
             (Ok(o), true) => {
                 outln!();

@@ -99,6 +99,45 @@ fn spin_from_omega_any_sign() {
     assert_eq!(v["mode"], "SAM");
 }
 
+/// Rotation about a principal axis alone (x = 0) is named as such, with its period 2 pi / |omega|
+/// (30 rad/d: 0.20944 d), and not offered as a tumbler in either mode; a state just off the axis
+/// is a tumbler.
+#[test]
+fn spin_about_a_principal_axis_is_not_tumbling() {
+    for (omega, axis, mode) in [("30,0,0", "long", "LAM"), ("0,0,-30", "short", "SAM")] {
+        let v = spin_json(&["--semi-axes-km", "6,5,3", "--omega-rad-per-day", omega]);
+        assert_eq!(v["mode"], mode);
+        assert_eq!(v["principal_axis"]["axis"], axis, "{v}");
+        let p = v["principal_axis"]["period_days"].as_f64().unwrap();
+        // 2 pi I / M with M = I |omega|: the division leaves a few ulps.
+        assert!((p - std::f64::consts::TAU / 30.0).abs() < 1e-14, "{p}");
+        assert!(v.get("other_mode_admissible").is_none(), "{v}");
+        let out = tumble()
+            .args([
+                "spin",
+                "--semi-axes-km",
+                "6,5,3",
+                "--omega-rad-per-day",
+                omega,
+            ])
+            .output()
+            .unwrap();
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert!(
+            text.starts_with(&format!("principal-axis rotation about the {axis} axis")),
+            "{text}"
+        );
+        assert!(!text.contains("also met in"), "{text}");
+    }
+    let v = spin_json(&[
+        "--semi-axes-km",
+        "6,5,3",
+        "--omega-rad-per-day",
+        "30,0.01,0",
+    ]);
+    assert!(v["principal_axis"].is_null(), "{v}");
+}
+
 #[test]
 fn table_output_has_units() {
     let out = tumble()
@@ -273,4 +312,30 @@ fn identify_names_table2_signatures() {
         .unwrap();
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("peak 0 has no number \"freq_cpd\""));
+}
+
+/// A negative number after a flag is that flag's value (and is checked as one), not an unknown
+/// flag: no `--flag=-3` needed.
+#[test]
+fn negative_values_are_values() {
+    let err = spin_fails(&[
+        "--semi-axes-km",
+        "6,5,3",
+        "--mode",
+        "lam",
+        "--p-phi-l-days",
+        "-0.171",
+        "--p-psi-l-days",
+        "0.493",
+    ]);
+    assert!(!err.contains("unexpected argument"), "{err}");
+    assert!(err.contains("-0.171"), "{err}");
+    let out = tumble()
+        .args(["reproduce", "--days", "-3", "--out", "never"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("--days must be at least 2, got -3"), "{err}");
+    assert!(!std::path::Path::new("never").exists());
 }

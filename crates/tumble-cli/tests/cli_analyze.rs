@@ -7,7 +7,7 @@ use std::path::Path;
 use serde_json::Value;
 
 mod common;
-use common::{shared, simulate_and_observe, tumble};
+use common::{real_data, simulate_and_observe, tumble};
 
 fn analyze_json(input: &Path, out: &Path, extra: &[&str]) -> Value {
     let o = tumble()
@@ -153,10 +153,9 @@ fn simulated_sam_is_recovered_with_its_true_reading() {
 /// within 0.003/h of (0.126, 0.135)/h is among the candidates that the data do not distinguish
 /// from the best (Delta BIC < 10).
 #[test]
-fn oumuamua_rejects_one_period_and_finds_frasers_pair() {
-    let Some(csv) = shared("real-data/oumuamua/fraser2018/fraser2018_suppl_table1.csv") else {
-        return;
-    };
+#[ignore = "real data: needs the Fraser et al. (2018) table from ../shared/real-data (scripts/public_data.sh)"]
+fn real_data_oumuamua_rejects_one_period_and_finds_frasers_pair() {
+    let csv = real_data("oumuamua/fraser2018/fraser2018_suppl_table1.csv");
     let dir = tempfile::tempdir().unwrap();
     let j = analyze_json(&csv, dir.path(), &["--mag-col", "H_r"]);
     assert_eq!(j["time_scale"], "MJD");
@@ -182,14 +181,13 @@ fn oumuamua_rejects_one_period_and_finds_frasers_pair() {
 
 /// The two ALCDEF principal-axis rotators: one period, close to the published one.
 #[test]
-fn alcdef_principal_axis_rotators_need_one_period() {
+#[ignore = "real data: needs ALCDEF files from ../shared/real-data (scripts/public_data.sh)"]
+fn real_data_alcdef_principal_axis_rotators_need_one_period() {
     for (file, published_h) in [
         ("ALCDEF_999_Zachia_20170614_142554.txt", 22.837),
         ("ALCDEF_1_Ceres.TXT", 9.07417),
     ] {
-        let Some(path) = shared(&format!("real-data/alcdef/{file}")) else {
-            return;
-        };
+        let path = real_data(&format!("alcdef/{file}"));
         let dir = tempfile::tempdir().unwrap();
         let j = analyze_json(&path, dir.path(), &[]);
         let p = f(&j, "single_period_hours");

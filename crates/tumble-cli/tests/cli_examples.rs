@@ -1,5 +1,6 @@
 //! The scenario files in `examples/`: each one runs with `tumble simulate` and writes its
-//! lightcurve, and `examples/README.md` lists every one of them.
+//! lightcurve, and `examples/README.md` lists every one of them. The README's shell examples
+//! run top to bottom.
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -109,5 +110,174 @@ fn examples_readme_lists_every_scenario_and_each_says_how_to_run_it() {
             text.contains(&format!("tumble simulate examples/{name}")),
             "{name}: its comments should give the command that runs it"
         );
+    }
+}
+
+/// The real-data files the README's examples name, under the real-data folder.
+const README_REAL_DATA: [(&str, &str); 3] = [
+    (
+        "fraser2018_suppl_table1.csv",
+        "oumuamua/fraser2018/fraser2018_suppl_table1.csv",
+    ),
+    (
+        "ALCDEF_999_Zachia_20170614_142554.txt",
+        "alcdef/ALCDEF_999_Zachia_20170614_142554.txt",
+    ),
+    ("ALCDEF_1_Ceres.TXT", "alcdef/ALCDEF_1_Ceres.TXT"),
+];
+
+/// The commands of the README's `sh` blocks, in order: continuation lines joined, comments
+/// dropped.
+fn readme_commands(readme: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut in_sh = false;
+    let mut pending = String::new();
+    for line in readme.lines() {
+        if line.starts_with("```") {
+            in_sh = line.trim() == "```sh";
+            continue;
+        }
+        if !in_sh {
+            continue;
+        }
+        let code = line.split(" #").next().unwrap_or("").trim();
+        if code.starts_with('#') || code.is_empty() {
+            continue;
+        }
+        match code.strip_suffix('\\') {
+            Some(head) => {
+                pending.push_str(head);
+                pending.push(' ');
+            }
+            None => {
+                pending.push_str(code);
+                out.push(std::mem::take(&mut pending));
+            }
+        }
+    }
+    out
+}
+
+/// Runs the README's commands in order in `work` (which holds a copy of `examples/`): those that
+/// name a real-data file when `real` is true (copying the file in), the others when it is false.
+/// `tumble` and `cargo run ... -p tumble-cli --` are the binary under test; `cargo test` is this
+/// suite and is not run again; `tumble recovery` runs 2 cases instead of 100 (3 minutes).
+/// Returns how many ran.
+fn run_readme(work: &Path, real: bool) -> usize {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let readme = fs::read_to_string(root.join("README.md")).expect("README.md");
+    let commands = readme_commands(&readme);
+    assert!(commands.len() >= 15, "{commands:#?}");
+    let real_dir = match std::env::var_os("TUMBLE_REAL_DATA") {
+        Some(d) => PathBuf::from(d),
+        None => root.join("../shared/real-data"),
+    };
+    let mut ran = 0;
+    for cmd in &commands {
+        assert!(
+            !cmd.contains(['"', '\'', '|', '>', '$']),
+            "not a plain command: {cmd}"
+        );
+        let mut words: Vec<String> = cmd.split_whitespace().map(String::from).collect();
+        let mut args: Vec<String> = match words[0].as_str() {
+            "tumble" => words.split_off(1),
+            "cargo" if words[1] == "test" => continue,
+            "cargo" if words[1] == "run" => {
+                let sep = words
+                    .iter()
+                    .position(|w| w == "--")
+                    .expect("cargo run ... -- ARGS");
+                assert!(cmd.contains("-p tumble-cli"), "{cmd}");
+                words.split_off(sep + 1)
+            }
+            _ => panic!("the README runs something other than tumble or cargo: {cmd}"),
+        };
+        if args[0] == "recovery" {
+            let k = args.iter().position(|a| a == "--cases").expect("--cases");
+            args[k + 1] = "2".into();
+        }
+        let real_file = README_REAL_DATA
+            .iter()
+            .find(|(name, _)| args.iter().any(|a| a == name));
+        if real_file.is_some() != real {
+            continue;
+        }
+        if let Some((name, rel)) = real_file {
+            let src = real_dir.join(rel);
+            assert!(
+                src.is_file(),
+                "real-data test: {} is absent; scripts/public_data.sh says where it comes from",
+                src.display()
+            );
+            fs::copy(&src, work.join(name)).unwrap();
+        }
+        let o = Command::cargo_bin("tumble")
+            .unwrap()
+            .current_dir(work)
+            .args(&args)
+            .output()
+            .unwrap();
+        assert!(
+            o.status.success(),
+            "README command failed: {cmd}\n{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        ran += 1;
+    }
+    ran
+}
+
+/// The README's shell examples run top to bottom, in order, in a fresh folder holding a copy of
+/// `examples/`, each exiting 0, all but the real-data analyses (the next test). The two
+/// inversions are checked against the scenarios they invert, as the README states.
+#[test]
+fn readme_examples_run_top_to_bottom() {
+    let work = tempfile::tempdir().unwrap();
+    copy_dir(&examples_dir(), &work.path().join("examples"));
+    let ran = run_readme(work.path(), false);
+    assert!(ran >= 15, "{ran}");
+    let best = |dir: &str| -> serde_json::Value {
+        let text = fs::read_to_string(work.path().join(dir).join("solutions.json")).unwrap();
+        let j: serde_json::Value = serde_json::from_str(&text).unwrap();
+        j["solutions"][0].clone()
+    };
+    let num = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or_else(|| panic!("{k}: {v}"));
+    let s = best("inv");
+    assert_eq!(s["mode"], "LAM", "{s}");
+    // Periods within 0.1% (the fit's sigmas are far smaller), axis ratios within 0.01.
+    assert!(
+        (num(&s, "p_phi_l_hours") / (0.171 * 24.0) - 1.0).abs() < 1e-3,
+        "{s}"
+    );
+    assert!(
+        (num(&s, "p_psi_hours") / (0.493 * 24.0) - 1.0).abs() < 1e-3,
+        "{s}"
+    );
+    assert!((num(&s, "b_over_a") - 5.0 / 6.0).abs() < 0.01, "{s}");
+    assert!((num(&s, "c_over_a") - 0.5).abs() < 0.01, "{s}");
+    let s = best("inv_apparition");
+    assert_eq!(s["mode"], "LAM", "{s}");
+    assert!((num(&s, "b_over_a") - 0.6).abs() < 0.01, "{s}");
+    assert!((num(&s, "c_over_a") - 0.5).abs() < 0.01, "{s}");
+}
+
+/// The README's real-data analyses ('Oumuamua, Zachia, Ceres), as written.
+#[test]
+#[ignore = "real data: needs the Fraser et al. (2018) table and ALCDEF files from ../shared/real-data (scripts/public_data.sh)"]
+fn real_data_readme_analyses_run() {
+    let work = tempfile::tempdir().unwrap();
+    assert_eq!(run_readme(work.path(), true), README_REAL_DATA.len());
+}
+
+fn copy_dir(from: &Path, to: &Path) {
+    fs::create_dir_all(to).unwrap();
+    for e in fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        let p = e.path();
+        if p.is_dir() {
+            copy_dir(&p, &to.join(e.file_name()));
+        } else {
+            fs::copy(&p, to.join(e.file_name())).unwrap();
+        }
     }
 }

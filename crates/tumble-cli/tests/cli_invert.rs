@@ -8,7 +8,7 @@ use std::path::Path;
 use serde_json::Value;
 
 mod common;
-use common::{shared, simulate_and_observe, tumble};
+use common::{real_data, simulate_and_observe, tumble};
 
 fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = fs::read_to_string(path).unwrap();
@@ -381,13 +381,10 @@ step_minutes = 12.0
 /// and the reduced chi^2 below 6 (torque-free models do not reach the noise: Mashchenko 2019
 /// needs a torque).
 #[test]
+#[ignore = "real data: needs the Fraser et al. (2018) table and Horizons vectors from ../shared/real-data (scripts/public_data.sh)"]
 fn real_data_oumuamua_inversion_prefers_a_tumbler_near_beltons_periods() {
-    let Some(csv) = shared("real-data/oumuamua/fraser2018/fraser2018_suppl_table1.csv") else {
-        return;
-    };
-    let Some(eph) = shared("real-data/oumuamua/horizons_vectors") else {
-        return;
-    };
+    let csv = real_data("oumuamua/fraser2018/fraser2018_suppl_table1.csv");
+    let eph = real_data("oumuamua/horizons_vectors");
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("inv");
     let o = tumble()

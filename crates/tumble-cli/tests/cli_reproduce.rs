@@ -97,3 +97,78 @@ fn reproduce_reduced_end_to_end() {
         assert!(out.join("figures").join(format!("figure{f}.png")).is_file());
     }
 }
+
+/// `tumble identify` on the peaks of the paper's Figure 5 (the dirty spectrum of the simulated
+/// 30-night observations of LAM1 and SAM1, from `tumble reproduce`): every peak that
+/// `peaks.json` flags as an alias is reported as that alias, never named as a combination, and
+/// no named peak is a combination the ellipsoid forbids in the case's mode.
+#[test]
+fn identify_names_no_flagged_alias_on_figure_5() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    let o = Command::cargo_bin("tumble")
+        .unwrap()
+        .args(["reproduce", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // Each case's L-convention periods from Table 1 (days).
+    for (case, mode) in [("lam1", "lam"), ("sam1", "sam")] {
+        let t1 = fs::read_to_string(out.join("table1.csv")).unwrap();
+        let header: Vec<&str> = t1.lines().next().unwrap().split(',').collect();
+        let row: Vec<&str> = t1
+            .lines()
+            .find(|l| l.starts_with(&format!("{case},")))
+            .unwrap_or_else(|| panic!("{case} not in table1.csv:\n{t1}"))
+            .split(',')
+            .collect();
+        let col = |name: &str| -> f64 {
+            row[header.iter().position(|h| *h == name).unwrap()]
+                .parse()
+                .unwrap()
+        };
+        let (p_phi_l, p_psi) = (col("p_phi_l_days"), col("p_psi_l_days"));
+        let spec = dir.path().join(format!("{case}_dirty"));
+        let o = Command::cargo_bin("tumble")
+            .unwrap()
+            .arg("spectrum")
+            .arg(out.join("cases").join(case).join("observed.csv"))
+            .args(["--method", "dirty", "--fmax-cpd", "20", "--out"])
+            .arg(&spec)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let peaks: serde_json::Value =
+            serde_json::from_str(&fs::read_to_string(spec.join("peaks.json")).unwrap()).unwrap();
+        let o = Command::cargo_bin("tumble")
+            .unwrap()
+            .arg("identify")
+            .arg(spec.join("peaks.json"))
+            .args(["--p-phi-l-days", &p_phi_l.to_string()])
+            .args(["--p-psi-days", &p_psi.to_string()])
+            .args(["--mode", mode, "--json"])
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let ids: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let (peaks, ids) = (peaks.as_array().unwrap(), ids.as_array().unwrap());
+        assert_eq!(peaks.len(), ids.len());
+        let mut flagged = 0;
+        for (p, id) in peaks.iter().zip(ids) {
+            let kind = &id["identification"]["kind"];
+            if p.get("alias_of").is_some() {
+                flagged += 1;
+                assert_eq!(kind, "alias", "{case}: flagged {p} identified as {id}");
+            }
+            if kind == "named" {
+                assert_eq!(
+                    id["identification"]["forbidden_by_ellipsoid"], false,
+                    "{case}: {id} is forbidden in {mode}"
+                );
+            }
+        }
+        // The premise: nightly runs make aliases, and the peak finder flags them.
+        assert!(flagged >= 5, "{case}: only {flagged} flagged aliases");
+    }
+}

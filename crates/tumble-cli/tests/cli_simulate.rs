@@ -6,6 +6,9 @@ use std::path::Path;
 
 use assert_cmd::Command;
 
+#[allow(dead_code)]
+mod common;
+
 fn tumble() -> Command {
     Command::cargo_bin("tumble").expect("binary built")
 }
@@ -161,13 +164,9 @@ step_minutes = 10.0
 }
 
 #[test]
-fn oumuamua_ephemeris_geometry() {
-    let eph = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/real-data/oumuamua/horizons_vectors");
-    if !eph.join("asteroid.eph").is_file() {
-        eprintln!("skipping: {} not found", eph.display());
-        return;
-    }
+#[ignore = "real data: needs the 'Oumuamua Horizons vectors from ../shared/real-data (scripts/public_data.sh)"]
+fn real_data_oumuamua_ephemeris_geometry() {
+    let eph = common::real_data("oumuamua/horizons_vectors");
     let dir = tempfile::tempdir().unwrap();
     let text = format!(
         r#"

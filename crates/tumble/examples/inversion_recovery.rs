@@ -1,6 +1,6 @@
 //! Injection and recovery of the physical-model inversion through the harness's campaigns:
 //! `cargo run --release --example inversion_recovery -- CASES SEED [relative|calibrated]
-//! [lattice] [K]` (`lattice` adds [`tumble::inversion::lattice_seeds`] to the ranked readings, `K`
+//! [lattice] [K] [ONLY]` (`ONLY`, a comma-separated list of case indices, runs those alone; `lattice` adds [`tumble::inversion::lattice_seeds`] to the ranked readings, `K`
 //! the best K readings of each alternative lattice, [`tumble::inversion::alternative_seeds`]). Each case is a
 //! harness campaign (tumbler or principal-axis control, rendered by the facet render with
 //! Lommel-Seeliger scattering, 0.02 mag noise); the blind analysis seeds the inversion (phase
@@ -27,6 +27,9 @@ fn main() {
     let with_lattice = args.get(4).is_some_and(|s| s == "lattice");
     // Ranked readings per alternative lattice (`alternative_seeds`), 0 for none.
     let per_alternative: usize = args.get(5).and_then(|s| s.parse().ok()).unwrap_or(0);
+    let only: Option<Vec<usize>> = args
+        .get(6)
+        .map(|s| s.split(',').filter_map(|x| x.trim().parse().ok()).collect());
     let opts = RecoveryOptions {
         seed,
         patterns: vec![Pattern::Campaign],
@@ -36,6 +39,9 @@ fn main() {
     let (mut ok, mut n, mut ctrl_ok, mut ctrl_n) = (0, 0, 0, 0);
     let mut times = Vec::new();
     for i in 0..cases {
+        if only.as_ref().is_some_and(|o| !o.contains(&i)) {
+            continue;
+        }
         let mut c = draw_case(&opts, i);
         c.law = LawKind::LommelSeeliger;
         c.photometry = if relative {
@@ -158,7 +164,7 @@ fn main() {
             g
         };
         println!(
-            "{i:3} {} N={} T={:.0} truth {} x={:.2} P=({:.4},{:.4}) b={:.2} c={:.2} asp={:.0} pa={:.0} ph={:.0} | fit {:.0}/{:.0} {} P=({:.4},{:.4}) z=({:.1},{:.1}) db={:.3} dc={:.3} pole {:.1}/{:.1} chi2r {:.2} sols {} dBIC(T-PA) {:?} {:.1}s rank {:?} truth-start dchi2 {:.1} pole {:.1}; kept best pole {:.1} seeds {} seeded {} {}",
+            "{i:3} {} N={} T={:.0} truth {} x={:.2} P=({:.4},{:.4}) b={:.2} c={:.2} asp={:.0} pa={:.0} ph={:.0} | fit {:.0}/{:.0} {} P=({:.4},{:.4}) z=({:.1},{:.1}) db={:.3} dc={:.3} pole {:.1}/{:.1} (sigma aspect {:.1}) chi2r {:.2} sols {} dBIC(T-PA) {:?} {:.1}s rank {:?} truth-start dchi2 {:.1} pole {:.1}; kept best pole {:.1} seeds {} seeded {} {}",
             c.photometry.name(),
             fd.len(),
             fd.span_days(),
@@ -182,6 +188,7 @@ fn main() {
             dc,
             d,
             m,
+            b.sigma_aspect_deg.unwrap_or(f64::NAN),
             b.reduced_chi2,
             inv.solutions.len(),
             inv.tumbler_minus_principal_axis_bic.map(|x| x.round()),

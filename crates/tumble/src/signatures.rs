@@ -329,6 +329,11 @@ pub enum Identification {
     /// Two or more combinations explain it about equally well, in order of preference.
     Ambiguous(Vec<Combination>),
     Unexplained,
+    /// Flagged by the peak finder as an alias of a stronger peak (a daily alias or a window
+    /// sidelobe): that line's leakage through the window, not a line of the body. It is not
+    /// named: a combination that happens to fall there (often one an ellipsoid forbids) would
+    /// be a false signature. See [`identify_flagged`].
+    Alias(crate::spectra::Alias),
 }
 
 /// A peak with its identification.
@@ -408,6 +413,26 @@ fn preference(a: &(Combination, f64), b: &(Combination, f64)) -> Ordering {
             _ => Ordering::Equal,
         })
         .then(da.total_cmp(db))
+}
+
+/// As [`identify`], for peaks that carry the peak finder's alias flags
+/// ([`crate::spectra::Peak::alias_of`]): a flagged peak is [`Identification::Alias`], without a
+/// misfit; the others are named as [`identify`] names them (their relative powers are over the
+/// strongest peak of the whole list).
+pub fn identify_flagged(
+    peaks: &[(f64, f64, Option<crate::spectra::Alias>)],
+    base: &BaseFrequencies,
+    opts: &IdentifyOptions,
+) -> Result<Vec<IdentifiedPeak>, SignatureError> {
+    let plain: Vec<(f64, f64)> = peaks.iter().map(|p| (p.0, p.1)).collect();
+    let mut out = identify(&plain, base, opts)?;
+    for (o, p) in out.iter_mut().zip(peaks) {
+        if let Some(a) = p.2 {
+            o.identification = Identification::Alias(a);
+            o.misfit_cpd = None;
+        }
+    }
+    Ok(out)
 }
 
 /// Name each peak `(freq_cpd, power)` as a combination of the base frequencies (module docs).

@@ -1,5 +1,5 @@
 //! The ALCDEF reader and `combine`: the two real files of `shared/real-data/alcdef` (counts made
-//! independently from the raw text), hand-written fixtures for every error and warning with its
+//! independently from the raw text; the real-data set, `real_data_*`, ignored unless asked for), hand-written fixtures for every error and warning with its
 //! line, the tolerated variants (TAB, line ends, BOM, null fields, case, blanks), the combination
 //! rules, pathological inputs against a time budget, and proptest fuzzing of the real files.
 
@@ -11,24 +11,32 @@ use tumble::alcdef::{
     ZeroPoint, combine, parse, parse_bytes,
 };
 
-const ZACHIA: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../../../shared/real-data/alcdef/ALCDEF_999_Zachia_20170614_142554.txt"
-);
-const CERES: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../../../shared/real-data/alcdef/ALCDEF_1_Ceres.TXT"
-);
+const ZACHIA: &str = "alcdef/ALCDEF_999_Zachia_20170614_142554.txt";
+const CERES: &str = "alcdef/ALCDEF_1_Ceres.TXT";
 
-/// The bytes of a real file, or `None` (with a message) if it is not there.
-fn real(path: &str) -> Option<Vec<u8>> {
-    match std::fs::read(path) {
-        Ok(bytes) => Some(bytes),
-        Err(e) => {
-            eprintln!("skipping: real ALCDEF file {path} not readable ({e})");
-            None
-        }
+/// Where the real-data files are: `TUMBLE_REAL_DATA`, or `shared/real-data` beside the repository.
+fn real_path(rel: &str) -> std::path::PathBuf {
+    match std::env::var_os("TUMBLE_REAL_DATA") {
+        Some(d) => std::path::PathBuf::from(d).join(rel),
+        None => std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../../shared/real-data"
+        ))
+        .join(rel),
     }
+}
+
+/// The bytes of a real file. The tests that call this are the real-data set (`real_data_*`,
+/// ignored unless asked for): asked to run, a missing file fails them.
+fn real(rel: &str) -> Vec<u8> {
+    let path = real_path(rel);
+    std::fs::read(&path).unwrap_or_else(|e| {
+        panic!(
+            "real-data test: {} is not readable ({e}); scripts/public_data.sh says where it comes \
+             from",
+            path.display()
+        )
+    })
 }
 
 /// Points per block counted from the raw text, without the reader: lines starting with `DATA=`
@@ -223,8 +231,9 @@ fn assert_no_warning(file: &Alcdef, needle: &str) {
 // The real files.
 
 #[test]
-fn zachia_blocks_points_and_metadata() {
-    let Some(bytes) = real(ZACHIA) else { return };
+#[ignore = "real data: needs ALCDEF files from ../shared/real-data (scripts/public_data.sh)"]
+fn real_data_zachia_blocks_points_and_metadata() {
+    let bytes = real(ZACHIA);
     let file = parse_bytes(&bytes).expect("Zachia parses");
     let counts = raw_counts(&bytes);
     assert_eq!(
@@ -321,8 +330,9 @@ fn zachia_blocks_points_and_metadata() {
 }
 
 #[test]
-fn ceres_blocks_points_and_metadata() {
-    let Some(bytes) = real(CERES) else { return };
+#[ignore = "real data: needs ALCDEF files from ../shared/real-data (scripts/public_data.sh)"]
+fn real_data_ceres_blocks_points_and_metadata() {
+    let bytes = real(CERES);
     let file = parse_bytes(&bytes).expect("Ceres parses");
     let counts = raw_counts(&bytes);
     assert_eq!(
@@ -402,8 +412,9 @@ fn ceres_blocks_points_and_metadata() {
 }
 
 #[test]
-fn zachia_combined_light_time_and_unit_distance() {
-    let Some(bytes) = real(ZACHIA) else { return };
+#[ignore = "real data: needs ALCDEF files from ../shared/real-data (scripts/public_data.sh)"]
+fn real_data_zachia_combined_light_time_and_unit_distance() {
+    let bytes = real(ZACHIA);
     let file = parse_bytes(&bytes).unwrap();
     let c = combine(&file, &CombineOptions::default()).unwrap();
     check_combined(&file, &c);
@@ -477,8 +488,9 @@ fn zachia_combined_light_time_and_unit_distance() {
 }
 
 #[test]
-fn ceres_combined_offsets_fitted() {
-    let Some(bytes) = real(CERES) else { return };
+#[ignore = "real data: needs ALCDEF files from ../shared/real-data (scripts/public_data.sh)"]
+fn real_data_ceres_combined_offsets_fitted() {
+    let bytes = real(CERES);
     let file = parse_bytes(&bytes).unwrap();
     let c = combine(&file, &CombineOptions::default()).unwrap();
     check_combined(&file, &c);
@@ -526,9 +538,10 @@ fn ceres_combined_offsets_fitted() {
 }
 
 #[test]
-fn real_files_read_the_same_with_any_line_end() {
+#[ignore = "real data: needs ALCDEF files from ../shared/real-data (scripts/public_data.sh)"]
+fn real_data_files_read_the_same_with_any_line_end() {
     for path in [ZACHIA, CERES] {
-        let Some(bytes) = real(path) else { return };
+        let bytes = real(path);
         let reference = parse_bytes(&bytes).unwrap();
         let text = String::from_utf8(bytes).unwrap();
         let lf = text.replace("\r\n", "\n");
@@ -1706,9 +1719,10 @@ fn synthetic() -> Vec<u8> {
 }
 
 fn seeds() -> Vec<Vec<u8>> {
+    // The real files join the fuzzing when they are there; the synthetic file always does.
     let mut s: Vec<Vec<u8>> = [ZACHIA, CERES]
         .iter()
-        .filter_map(|p| std::fs::read(p).ok())
+        .filter_map(|p| std::fs::read(real_path(p)).ok())
         .collect();
     s.push(synthetic());
     s

@@ -297,42 +297,25 @@ fn bad_options_are_typed_errors() {
     ));
 }
 
-/// The answer key of ../shared/bench-data/README.md: frequencies (c/d) and amplitudes (mag).
-const KEY: [(f64, f64); 8] = [
-    (11.696, 0.30),
-    (4.056, 0.20),
-    (5.848, 0.12),
-    (7.640, 0.08),
-    (7.876, 0.05),
-    (15.752, 0.03),
-    (2.028, 0.02),
-    (17.544, 0.01),
-];
+/// The answer key of [`tumble::benchmark::ANSWER_KEY`]: frequencies (c/d) and amplitudes (mag).
+fn key() -> [(f64, f64); 8] {
+    tumble::benchmark::ANSWER_KEY.map(|k| (k.freq_cpd, k.amplitude_mag))
+}
 
-fn bench_series(name: &str) -> Option<TimeSeries> {
-    let path = format!(
-        "{}/../../../shared/bench-data/{name}.csv",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let Ok(text) = std::fs::read_to_string(&path) else {
-        eprintln!("SKIP: benchmark data {path} not found");
-        return None;
+/// A benchmark set of [`tumble::benchmark`] (the project's own seeded generator), unweighted.
+fn bench_series(name: &str) -> TimeSeries {
+    let set = match name {
+        "small" => tumble::benchmark::BenchmarkSet::Small,
+        _ => tumble::benchmark::BenchmarkSet::Large,
     };
-    let (mut t, mut m) = (Vec::new(), Vec::new());
-    for line in text.lines().skip(1) {
-        let mut f = line
-            .split(',')
-            .map(|x| x.trim().parse::<f64>().expect("numeric CSV"));
-        t.push(f.next().unwrap());
-        m.push(f.next().unwrap());
-    }
-    Some(TimeSeries::new(t, m, None).unwrap())
+    let (t, m, _) = tumble::benchmark::points(set);
+    TimeSeries::new(t, m, None).unwrap()
 }
 
 /// CLEAN's five strongest components (merged over the beam) are true terms, each within a tenth of
 /// the resolution of its key frequency and matched to distinct terms.
 fn five_strongest_are_true(name: &str, method: SumMethod) {
-    let Some(s) = bench_series(name) else { return };
+    let s = bench_series(name);
     let res = 1.0 / s.span_days();
     let opts = CleanOptions {
         fmax_cpd: 20.0,
@@ -343,7 +326,7 @@ fn five_strongest_are_true(name: &str, method: SumMethod) {
     let merged = r.merged_components(HWHM_OVER_SIGMA * r.beam_sigma_cpd);
     let mut used = Vec::new();
     for c in &merged[..5] {
-        let (i, &(f, a)) = KEY
+        let (i, &(f, a)) = key()
             .iter()
             .enumerate()
             .min_by(|x, y| {
@@ -383,4 +366,142 @@ fn bench_large_five_strongest_are_true_terms_fast() {
 #[ignore = "direct sums on 25k points x 72k frequencies (~1 s in the test profile)"]
 fn bench_large_five_strongest_are_true_terms_direct() {
     five_strongest_are_true("large", SumMethod::Direct);
+}
+
+/// The peaks of a CLEAN spectrum with their SNR against its noise floor, every one down to SNR 0,
+/// aliases of the window flagged.
+fn clean_peaks(r: &CleanResult, span: f64) -> Vec<tumble::spectra::Peak> {
+    let opts = tumble::spectra::PeakOptions {
+        min_snr: 0.0,
+        max_peaks: 10_000,
+        ..tumble::spectra::PeakOptions::for_span(span)
+    };
+    let wpow: Vec<f64> = r.window.values.iter().map(|w| w.norm_sqr()).collect();
+    tumble::spectra::find_peaks_with_noise(
+        &r.grid,
+        &r.clean_power,
+        &r.noise_floor(),
+        Some((&r.window.grid, &wpow)),
+        &opts,
+    )
+    .unwrap()
+}
+
+/// The restored clean spectrum of `large` at the data's mean epoch: its five strongest peaks lie
+/// on five distinct answer-key terms, each with the key's power `(a/2)^2` within 3%. (The
+/// noise's share: 0.05 mag on 25,249 points puts an amplitude error of 0.05 sqrt(2/N) = 4.4e-4
+/// mag on each term, 1.8% of power for the weakest of the five, 0.05 mag; beam and grid, below
+/// 1%.) Restored at the first time instead, the split components of a line interfere and peaks
+/// come out up to 11% low.
+#[test]
+fn bench_large_restored_peaks_have_the_answer_keys_powers() {
+    let s = bench_series("large");
+    let span = s.span_days();
+    let opts = CleanOptions {
+        fmax_cpd: 20.0,
+        method: SumMethod::Fast { rel_tol: 1e-9 },
+        ..CleanOptions::default()
+    };
+    let r = clean(&s, &opts, &NoProgress).unwrap();
+    let peaks = clean_peaks(&r, span);
+    let mut used = Vec::new();
+    for p in &peaks[..5] {
+        let (i, &(f, a)) = key()
+            .iter()
+            .enumerate()
+            .min_by(|x, y| {
+                (x.1.0 - p.freq_cpd)
+                    .abs()
+                    .total_cmp(&(y.1.0 - p.freq_cpd).abs())
+            })
+            .unwrap();
+        let want = (0.5 * a) * (0.5 * a);
+        eprintln!(
+            "large: peak {:.5} c/d power {:.4e} (SNR {:.0}) -> key {f}: power {want:.4e} ({:+.2}%)",
+            p.freq_cpd,
+            p.power,
+            p.snr,
+            100.0 * (p.power / want - 1.0)
+        );
+        assert!(
+            (p.freq_cpd - f).abs() <= 0.1 / span,
+            "{} is not {f}",
+            p.freq_cpd
+        );
+        assert!((p.power / want - 1.0).abs() <= 0.03, "{p:?} against {want}");
+        assert!(!used.contains(&i));
+        used.push(i);
+    }
+}
+
+/// CLEAN's peak SNRs, measured against the clean spectrum's noise floor, separate the answer
+/// key's terms from the noise on `small`:
+/// - every term the noise leaves well above it (amplitude >= 0.02 mag; 0.01 mag has an expected
+///   SNR of ~30) stands above every peak that is not a term;
+/// - peaks that are neither terms nor daily aliases of terms (CLEAN's leftovers of unresolved
+///   alias pairs, which the peak finder flags when it can) are as strong as pure noise makes them:
+///   below the strongest peak of CLEAN on pure Gaussian noise of the same sigma at the same times,
+///   over 5 seeds (the 5 maxima printed; at these SNRs one seed in 5 is the 80% level of the
+///   maximum over the spectrum's `fmax T` = 587 resolution elements).
+///
+/// Measured against the clean spectrum's own median, the SNRs ran to 1e5 and told nothing.
+#[test]
+fn bench_small_clean_snr_separates_terms_from_noise() {
+    let s = bench_series("small");
+    let span = s.span_days();
+    let r = clean(&s, &CleanOptions::default(), &NoProgress).unwrap();
+    let peaks = clean_peaks(&r, span);
+    let tol = 0.5 / span;
+    let is_term = |f: f64| key().iter().any(|&(k, _)| (f - k).abs() <= tol);
+    let daily_alias_of_term = |f: f64| {
+        key().iter().any(|&(k, _)| {
+            [-2.0, -1.0, 1.0, 2.0]
+                .iter()
+                .any(|n| (f - k - n).abs() <= tol)
+        })
+    };
+    let mut term_min = f64::INFINITY;
+    for &(f, a) in key().iter().filter(|k| k.1 >= 0.02) {
+        let p = peaks
+            .iter()
+            .filter(|p| (p.freq_cpd - f).abs() <= tol)
+            .max_by(|x, y| x.snr.total_cmp(&y.snr))
+            .unwrap_or_else(|| panic!("no peak at {f}"));
+        eprintln!("small: term {f} ({a} mag): SNR {:.1}", p.snr);
+        term_min = term_min.min(p.snr);
+    }
+    let not_term_max = peaks
+        .iter()
+        .filter(|p| !is_term(p.freq_cpd))
+        .map(|p| p.snr)
+        .fold(0.0, f64::max);
+    let noise_max = peaks
+        .iter()
+        .filter(|p| {
+            !is_term(p.freq_cpd) && p.alias_of.is_none() && !daily_alias_of_term(p.freq_cpd)
+        })
+        .map(|p| p.snr)
+        .fold(0.0, f64::max);
+    let mut pure_max: f64 = 0.0;
+    for seed in 0..5u64 {
+        let mut rng = Pcg64Mcg::seed_from_u64(100 + seed);
+        let y: Vec<f64> = (0..s.len())
+            .map(|_| 0.05 * rng.sample::<f64, _>(StandardNormal))
+            .collect();
+        let ns = TimeSeries::new(s.t_days().to_vec(), y, None).unwrap();
+        let rn = clean(&ns, &CleanOptions::default(), &NoProgress).unwrap();
+        let top = clean_peaks(&rn, span)
+            .iter()
+            .map(|p| p.snr)
+            .fold(0.0, f64::max);
+        eprintln!("small: pure noise, seed {seed}: strongest peak SNR {top:.1}");
+        pure_max = pure_max.max(top);
+    }
+    eprintln!(
+        "small: weakest term SNR {term_min:.1}; strongest peak not a term {not_term_max:.1}; \
+         strongest noise peak {noise_max:.1}; pure noise at the same times reaches {pure_max:.1}"
+    );
+    assert!(term_min > not_term_max, "{term_min} <= {not_term_max}");
+    assert!(term_min > pure_max, "{term_min} <= {pure_max}");
+    assert!(noise_max < pure_max, "{noise_max} >= {pure_max}");
 }

@@ -375,20 +375,7 @@ fn bad_input_is_rejected_with_typed_errors() {
 /// The ideal benchmark set (5-min cadence, times with 8 decimals) passes the default cadence check.
 #[test]
 fn benchmark_ideal_set_is_even_at_the_default_tolerance() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/bench-data/ideal.csv"
-    );
-    let Ok(text) = std::fs::read_to_string(path) else {
-        eprintln!("SKIP: {path} not found");
-        return;
-    };
-    let (mut t, mut m) = (Vec::new(), Vec::new());
-    for line in text.lines().skip(1) {
-        let mut f = line.split(',').map(|x| x.trim().parse::<f64>().unwrap());
-        t.push(f.next().unwrap());
-        m.push(f.next().unwrap());
-    }
+    let (t, m, _) = tumble::benchmark::points(tumble::benchmark::BenchmarkSet::Ideal);
     let s = TimeSeries::new(t, m, None).unwrap();
     let ps = fft_power_spectrum(&s, &FftOptions::default()).unwrap();
     // The strongest term of the answer key, 0.30 mag at 11.696 c/d.

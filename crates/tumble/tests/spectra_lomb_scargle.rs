@@ -339,26 +339,14 @@ fn noiseless_sine_gives_unit_power_and_origin_does_not_matter() {
     assert!(err < 1e-10, "origin shift changed the power by {err:e}");
 }
 
-fn bench_series(name: &str) -> Option<TimeSeries> {
-    let path = format!(
-        concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../../../shared/bench-data/{}.csv"
-        ),
-        name
-    );
-    let Ok(text) = std::fs::read_to_string(&path) else {
-        eprintln!("skipping: {path} not found");
-        return None;
+/// A benchmark set of [`tumble::benchmark`] (the project's own seeded generator).
+fn bench_series(name: &str) -> TimeSeries {
+    let set = match name {
+        "small" => tumble::benchmark::BenchmarkSet::Small,
+        "large" => tumble::benchmark::BenchmarkSet::Large,
+        _ => tumble::benchmark::BenchmarkSet::Ideal,
     };
-    let (mut t, mut y, mut e) = (Vec::new(), Vec::new(), Vec::new());
-    for line in text.lines().skip(1) {
-        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
-        t.push(v[0]);
-        y.push(v[1]);
-        e.push(v[2]);
-    }
-    Some(TimeSeries::new(t, y, Some(e)).unwrap())
+    tumble::benchmark::series(set)
 }
 
 /// `|W|^2` of the spectral window `W(f) = (1/N) sum exp(2 pi i f t)` on `f = k df`, `k = 0..n`:
@@ -392,13 +380,22 @@ fn window_power(t: &[f64], df: f64, n: usize) -> (FreqGrid, Vec<f64>) {
 const STRONG_TERMS_CPD: [f64; 5] = [11.696, 4.056, 5.848, 7.640, 7.876];
 
 #[test]
+fn strong_terms_are_the_answer_keys() {
+    let key: Vec<f64> = tumble::benchmark::ANSWER_KEY
+        .iter()
+        .filter(|k| k.amplitude_mag >= 0.05)
+        .map(|k| k.freq_cpd)
+        .collect();
+    assert_eq!(key, STRONG_TERMS_CPD);
+}
+
+#[test]
 fn peaks_of_small_find_the_strong_answer_key_terms() {
-    let Some(series) = bench_series("small") else {
-        return;
-    };
+    let series = bench_series("small");
     let span = series.span_days();
     let grid = FreqGrid::from_range(0.01, 20.0, 0.1 / span).unwrap();
-    assert_eq!(grid.n, 5863);
+    // T = 29.32986 d (the last kept slot of night 29): 1 + (20 - 0.01) / (0.1 / T) = 5864.04.
+    assert_eq!(grid.n, 5864);
     let ls = lomb_scargle(&series, &grid, &LombScargleOptions::default()).unwrap();
     let peaks = find_peaks(&grid, &ls.power, None, &PeakOptions::for_span(span)).unwrap();
     // A single-sinusoid periodogram of a multi-term signal is pulled by the other terms' leakage;
@@ -440,9 +437,7 @@ fn peaks_of_small_find_the_strong_answer_key_terms() {
 
 #[test]
 fn fast_large_bench_data_finds_the_same_peaks() {
-    let Some(series) = bench_series("large") else {
-        return;
-    };
+    let series = bench_series("large");
     let span = series.span_days();
     let grid = FreqGrid::from_range(0.01, 20.0, 0.1 / span).unwrap();
     assert_eq!(grid.n, 23871);

@@ -6,23 +6,27 @@ use std::path::{Path, PathBuf};
 
 use assert_cmd::Command;
 
-/// A file of `../shared` (real data, not in the repository). Absent, the test is reported as
-/// not run on stderr; with `TUMBLE_REQUIRE_SHARED=1` (set by `.ci/run`, which always has
-/// `../shared`) its absence fails the test instead.
+/// A file of the real-data set (`TUMBLE_REAL_DATA`, or `shared/real-data` beside the
+/// repository; not in the repository: `scripts/public_data.sh` says where each comes from). The
+/// tests that call this are named `real_data_*` and ignored unless asked for
+/// (`cargo test --workspace -- --ignored real_data`); asked to run, a missing file fails them.
 #[allow(dead_code)]
-pub fn shared(rel: &str) -> Option<PathBuf> {
-    let p = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/")).join(rel);
-    if p.exists() {
-        return Some(p);
-    }
-    if std::env::var("TUMBLE_REQUIRE_SHARED").is_ok_and(|v| v == "1") {
-        panic!(
-            "{} is absent and TUMBLE_REQUIRE_SHARED=1: this real-data test must run",
-            p.display()
-        );
-    }
-    eprintln!("NOT RUN: {} is absent (real-data test)", p.display());
-    None
+pub fn real_data(rel: &str) -> PathBuf {
+    let dir = match std::env::var_os("TUMBLE_REAL_DATA") {
+        Some(d) => PathBuf::from(d),
+        None => Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../../shared/real-data"
+        ))
+        .into(),
+    };
+    let p = dir.join(rel);
+    assert!(
+        p.exists(),
+        "real-data test: {} is absent; scripts/public_data.sh says where it comes from",
+        p.display()
+    );
+    p
 }
 
 pub fn tumble() -> Command {

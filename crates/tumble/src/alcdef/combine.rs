@@ -350,8 +350,8 @@ pub fn combine(file: &Alcdef, opts: &CombineOptions) -> Result<Combined, AlcdefE
     // Zero points.
     let how = match opts.zero_point {
         ZeroPoint::Auto => {
-            "zero point (auto: fixed for calibrated blocks, DIFFERMAGS=FALSE and \
-             STANDARD=INTERNAL or TRANSFORMED)"
+            "zero point (auto: fixed for blocks on a standard system, DIFFERMAGS=FALSE and \
+             STANDARD=TRANSFORMED; fitted for the others, INTERNAL included)"
         }
         ZeroPoint::Fit => "zero point (fit)",
         ZeroPoint::Fixed => "zero point (fixed)",

@@ -269,7 +269,7 @@ pub fn analyze(
     }
     let (lattice, readings_ranked) = match fit.two.as_ref() {
         Some(two) if verdict != Verdict::CannotAnswer => {
-            readings_of(data, &fit, two, opts, &mut notes)?
+            readings_of(data, &fit, two, opts, 0.0, &mut notes)?
         }
         _ => (None, Vec::new()),
     };
@@ -325,18 +325,27 @@ pub struct AlternativeOptions {
     pub candidates: usize,
     /// Strongest prewhitened lines whose pairs are read.
     pub lines: usize,
-    /// Best minima of each conditional scan (0, the default: no scans). The scans cost 10-20 s
-    /// on a 1500-point campaign and are not yet measured by the inversion's injection and
-    /// recovery: off until they are.
+    /// Best minima of each conditional scan (0: no scans). The scans cost 10-20 s on a
+    /// 1500-point campaign.
     pub scan_minima: usize,
+    /// Largest share of the significant terms' power (squared amplitudes) that terms an ellipsoid
+    /// forbids under a reading may carry for the reading to be kept. The blind analysis keeps
+    /// none (0): its readings must explain every term. The neighbouring lattices are refitted at
+    /// the adopted order, and a weak term there is often an alias of the pair rather than the
+    /// body's, so a reading that is otherwise the truth would be lost; the physical model decides.
+    pub forbidden_power_max: f64,
 }
+
+/// The default [`AlternativeOptions::forbidden_power_max`].
+pub const ALTERNATIVE_FORBIDDEN_POWER_MAX: f64 = 0.25;
 
 impl Default for AlternativeOptions {
     fn default() -> Self {
         AlternativeOptions {
             candidates: 2,
             lines: 4,
-            scan_minima: 0,
+            scan_minima: 2,
+            forbidden_power_max: ALTERNATIVE_FORBIDDEN_POWER_MAX,
         }
     }
 }
@@ -420,7 +429,14 @@ pub fn alternative_readings(
         }
         seen.push(refit.freqs_cpd.clone());
         let mut notes = Vec::new();
-        let (_, readings) = readings_of(data, &report.fit, &refit, opts, &mut notes)?;
+        let (_, readings) = readings_of(
+            data,
+            &report.fit,
+            &refit,
+            opts,
+            alt.forbidden_power_max,
+            &mut notes,
+        )?;
         if !readings.is_empty() {
             out.push(AlternativeLattice {
                 pair_cpd: [refit.freqs_cpd[0], refit.freqs_cpd[1]],
@@ -572,6 +588,7 @@ fn readings_of(
     fit: &Analysis,
     two: &fitting::Fit,
     opts: &AnalysisOptions,
+    forbidden_power_max: f64,
     notes: &mut Vec<String>,
 ) -> Result<(Option<LatticeReport>, Vec<RankedReading>), AnalysisError> {
     let f = [two.freqs_cpd[0], two.freqs_cpd[1]];
@@ -659,7 +676,9 @@ fn readings_of(
         }
         let label = basis_label(c);
         for reading in interpret(fs[0], fs[1], &mapped, &opts.interpret)? {
-            if !reading.admissible || !reading.forbidden_terms.is_empty() {
+            if !reading.admissible
+                || forbidden_share(&reading.forbidden_terms, &mapped, &amps) > forbidden_power_max
+            {
                 continue;
             }
             if out.iter().any(|o| same_state(&o.reading, &reading)) {
@@ -749,6 +768,22 @@ fn readings_of(
     Ok((Some(report), out))
 }
 
+/// The share of the terms' power (squared amplitudes) that the forbidden ones carry; any
+/// forbidden term counts as all of it when the amplitudes sum to zero.
+fn forbidden_share(forbidden: &[(i32, i32)], mapped: &[(i32, i32)], amps: &[f64]) -> f64 {
+    if forbidden.is_empty() {
+        return 0.0;
+    }
+    let total: f64 = amps.iter().map(|a| a * a).sum();
+    let bad: f64 = mapped
+        .iter()
+        .zip(amps)
+        .filter(|(t, _)| forbidden.contains(t))
+        .map(|(_, a)| a * a)
+        .sum();
+    if total > 0.0 { bad / total } else { 1.0 }
+}
+
 /// `interpret` names the bases f1 and f2: say what they are.
 fn rename_bases(description: &str, label: &str) -> String {
     format!("{description} [basis {label}]")
@@ -774,4 +809,23 @@ fn complexity(reading: &Reading, mapped: &[(i32, i32)], amps: &[f64]) -> f64 {
         w += a * a;
     }
     if w > 0.0 { s / w } else { 0.0 }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::forbidden_share;
+
+    /// Shares of power by hand: amplitudes 0.3, 0.1, 0.2 carry 0.09, 0.01, 0.04 of 0.14.
+    #[test]
+    fn forbidden_share_is_the_forbidden_terms_share_of_power() {
+        let mapped = [(1, 0), (0, 1), (1, 1)];
+        let amps = [0.3, 0.1, 0.2];
+        assert_eq!(forbidden_share(&[], &mapped, &amps), 0.0);
+        let one = forbidden_share(&[(0, 1)], &mapped, &amps);
+        assert!((one - 0.01 / 0.14).abs() < 1e-15, "{one}");
+        let two = forbidden_share(&[(0, 1), (1, 1)], &mapped, &amps);
+        assert!((two - 0.05 / 0.14).abs() < 1e-15, "{two}");
+        // No power at all: any forbidden term is all of it.
+        assert_eq!(forbidden_share(&[(0, 1)], &mapped, &[0.0; 3]), 1.0);
+    }
 }

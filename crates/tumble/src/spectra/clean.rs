@@ -6,7 +6,7 @@
 //! `a = [R(nu_p) - R*(nu_p) W(2 nu_p)] / (1 - |W(2 nu_p)|^2)`, and subtracts `g a W(nu - nu_p) +
 //! g a* W(nu + nu_p)` (gain g). The window is needed on `0..=2 fmax` (and by Hermitian symmetry at
 //! negative frequencies). The clean spectrum is the components convolved with a Gaussian beam fitted
-//! to the window's main lobe, plus the residual.
+//! to the window's main lobe, plus the residual, both at the data's mean epoch.
 
 use num_complex::Complex64;
 use rayon::prelude::*;
@@ -143,6 +143,39 @@ impl CleanResult {
             });
         }
         out.sort_by(|a, b| b.amplitude.total_cmp(&a.amplitude));
+        out
+    }
+}
+
+impl CleanResult {
+    /// The noise floor of the clean spectrum, for the SNR of its peaks
+    /// ([`super::find_peaks_with_noise`]`(grid, clean_power, noise_floor(), ..)`): the upper
+    /// envelope of `clean_power`, straight lines through its local maxima (flat beyond the first
+    /// and last). CLEAN takes the noise out of the residual along with the lines (after 500
+    /// iterations the residual is far below the noise), and the noise comes back as restored
+    /// beams of the components it placed on noise peaks; between those beams the spectrum is near
+    /// zero. So neither the residual nor the clean spectrum's median measures the noise (SNRs of
+    /// 1e5 with 0.05 mag of noise), while the median of this envelope near a line is the height of
+    /// the typical restored noise peak beside it.
+    pub fn noise_floor(&self) -> Vec<f64> {
+        let p = &self.clean_power;
+        let n = p.len();
+        let maxima: Vec<usize> = (0..n)
+            .filter(|&k| (k == 0 || p[k] >= p[k - 1]) && (k + 1 == n || p[k] > p[k + 1]))
+            .collect();
+        let mut out = vec![0.0; n];
+        let (Some(&first), Some(&last)) = (maxima.first(), maxima.last()) else {
+            return p.clone();
+        };
+        out[..=first].fill(p[first]);
+        out[last..].fill(p[last]);
+        for w in maxima.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            for (k, o) in out.iter_mut().enumerate().take(b + 1).skip(a) {
+                let x = (k - a) as f64 / (b - a) as f64;
+                *o = p[a] + x * (p[b] - p[a]);
+            }
+        }
         out
     }
 }
@@ -336,7 +369,19 @@ pub fn clean(
     }
 
     let beam_sigma_cpd = fit_beam(&w, df)?;
-    let mut restored = residual.clone();
+    // Restored at the data's mean epoch, as VARTOOLS restores and as `merged_components` sums: a
+    // line between two grid bins is split by CLEAN over both, and their phases referred to the
+    // first time differ by 2 pi df t_mid, so summed there under one beam they interfere (peaks up
+    // to 11% low on the `large` benchmark). The power of each bin is the same at either epoch.
+    let to_mid = |k: usize| {
+        let turns = (grid.freq_cpd(k) * t_mid_rel_days).fract();
+        Complex64::from_polar(1.0, std::f64::consts::TAU * turns)
+    };
+    let mut restored: Vec<Complex64> = residual
+        .iter()
+        .enumerate()
+        .map(|(k, r)| r * to_mid(k))
+        .collect();
     let half = (BEAM_CUTOFF_SIGMAS * beam_sigma_cpd / df).ceil() as usize;
     let beam: Vec<f64> = (0..=half)
         .map(|j| {
@@ -349,6 +394,7 @@ pub fn clean(
         .enumerate()
         .filter(|(_, c)| **c != Complex64::ZERO)
     {
+        let c = c * to_mid(p);
         let lo = p.saturating_sub(half);
         let hi = (p + half).min(n - 1);
         for (k, r) in restored.iter_mut().enumerate().take(hi + 1).skip(lo) {

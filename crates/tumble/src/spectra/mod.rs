@@ -29,5 +29,5 @@ pub use lomb_scargle::{
 pub use peaks::{
     Alias, AliasKind, MAX_SIDELOBES, Peak, PeakOptions, SIDELOBE_MIN_REL_POWER,
     SIDELOBE_POWER_FACTOR, annotate_false_alarm, exponential_false_alarm, find_peaks,
-    window_sidelobes,
+    find_peaks_with_noise, window_sidelobes,
 };

@@ -223,7 +223,24 @@ pub fn find_peaks(
     window_power: Option<(&FreqGrid, &[f64])>,
     opts: &PeakOptions,
 ) -> Result<Vec<Peak>, SpectraError> {
+    find_peaks_with_noise(grid, power, power, window_power, opts)
+}
+
+/// As [`find_peaks`], with the local noise (and so the SNR) measured on `noise_power`, on the
+/// same grid, instead of on `power`. For CLEAN: the restored spectrum holds the clean lines on
+/// the residual, and once the components have taken the lines and their aliases out, the median
+/// of the restored spectrum near a line is the beams of its neighbours' components rather than
+/// the noise, so its SNRs run to 1e5 whatever the noise; the residual spectrum
+/// ([`super::CleanResult::residual_power`]) is what is left of the noise.
+pub fn find_peaks_with_noise(
+    grid: &FreqGrid,
+    power: &[f64],
+    noise_power: &[f64],
+    window_power: Option<(&FreqGrid, &[f64])>,
+    opts: &PeakOptions,
+) -> Result<Vec<Peak>, SpectraError> {
     check_spectrum(grid, power, "power")?;
+    check_spectrum(grid, noise_power, "noise_power")?;
     let res = opts.resolution_cpd;
     if !(res.is_finite() && res > 0.0) {
         return Err(invalid(
@@ -264,7 +281,7 @@ pub fn find_peaks(
     candidates.sort_by(|a, b| b.1.total_cmp(&a.1));
 
     let global_noise = {
-        let mut all = power.to_vec();
+        let mut all = noise_power.to_vec();
         median(&mut all)
     };
     let half = 0.5 * opts.noise_window_cpd;
@@ -290,7 +307,7 @@ pub fn find_peaks(
             scratch.extend(
                 (lo..=hi as usize)
                     .filter(|&k| (grid.freq_cpd(k) - f).abs() >= res)
-                    .map(|k| power[k]),
+                    .map(|k| noise_power[k]),
             );
         }
         let noise = if scratch.is_empty() {
