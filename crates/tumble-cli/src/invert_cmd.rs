@@ -261,6 +261,7 @@ fn solution_json(s: &Solution) -> Value {
             .collect::<Vec<_>>(),
         "aspect_deg": p.aspect_deg,
         "sigma_aspect_deg": s.sigma_aspect_deg,
+        "sigma_sun_position_angle_deg": s.sigma_sun_position_angle_deg,
         "sun_position_angle_deg": p.sun_position_angle_deg,
         "phase_deg": p.phase_deg,
         "equivalent_poles_deg": s.equivalent_poles_deg.iter()

@@ -164,7 +164,7 @@ fn main() {
             g
         };
         println!(
-            "{i:3} {} N={} T={:.0} truth {} x={:.2} P=({:.4},{:.4}) b={:.2} c={:.2} asp={:.0} pa={:.0} ph={:.0} | fit {:.0}/{:.0} {} P=({:.4},{:.4}) z=({:.1},{:.1}) db={:.3} dc={:.3} pole {:.1}/{:.1} (sigma aspect {:.1}) chi2r {:.2} sols {} dBIC(T-PA) {:?} {:.1}s rank {:?} truth-start dchi2 {:.1} pole {:.1}; kept best pole {:.1} seeds {} seeded {} {}",
+            "{i:3} {} N={} T={:.0} truth {} x={:.2} P=({:.4},{:.4}) b={:.2} c={:.2} asp={:.0} pa={:.0} ph={:.0} | fit {:.0}/{:.0} {} P=({:.4},{:.4}) z=({:.1},{:.1}) db={:.3} dc={:.3} pole {:.1}/{:.1} (sigma aspect {:.1}, Sun PA {:.1}) chi2r {:.2} sols {} dBIC(T-PA) {:?} {:.1}s rank {:?} truth-start dchi2 {:.1} pole {:.1}; kept best pole {:.1} seeds {} seeded {} {}",
             c.photometry.name(),
             fd.len(),
             fd.span_days(),
@@ -189,6 +189,7 @@ fn main() {
             d,
             m,
             b.sigma_aspect_deg.unwrap_or(f64::NAN),
+            b.sigma_sun_position_angle_deg.unwrap_or(f64::NAN),
             b.reduced_chi2,
             inv.solutions.len(),
             inv.tumbler_minus_principal_axis_bic.map(|x| x.round()),

@@ -1083,8 +1083,12 @@ pub struct Solution {
     pub sigma_p_phi_s_days: Option<f64>,
     pub sigma_b_over_a: Option<f64>,
     pub sigma_c_over_a: Option<f64>,
-    /// Of the aspect (fixed geometry) or of the pole's `lambda` and `beta` (ephemeris).
+    /// Of the aspect and the Sun's position angle (fixed geometry) or of the pole's `lambda`
+    /// and `beta` (ephemeris). At small phase angles the Sun's position angle is weakly bound
+    /// (the Sun is nearly behind the observer, and turning the pole about the line of sight
+    /// changes little), so its sigma can be tens of degrees while the aspect's is one.
     pub sigma_aspect_deg: Option<f64>,
+    pub sigma_sun_position_angle_deg: Option<f64>,
     pub sigma_lambda_deg: Option<f64>,
     pub sigma_beta_deg: Option<f64>,
     /// The `(aspect, Sun position angle)` pairs, deg, of the poles that the fixed geometry cannot
@@ -1843,7 +1847,7 @@ fn solution(
         }
         _ => None,
     };
-    let (equivalent_poles_deg, equivalent_ecl, sigma_aspect, sigma_lambda, sigma_beta) =
+    let (equivalent_poles_deg, equivalent_ecl, sigma_aspect, sigma_pa, sigma_lambda, sigma_beta) =
         match ephemeris {
             None => (
                 p.pole_in_scattering_frame()
@@ -1856,6 +1860,7 @@ fn solution(
                     .unwrap_or_default(),
                 Vec::new(),
                 var(6).map(f64::sqrt),
+                var(7).map(f64::sqrt),
                 None,
                 None,
             ),
@@ -1873,6 +1878,7 @@ fn solution(
                         .map(|&v| ecliptic_angles_deg(e.scattering_to_ecliptic(v)))
                         .collect(),
                     None,
+                    None,
                     var(7).map(f64::sqrt),
                     var(6).map(f64::sqrt),
                 )
@@ -1888,6 +1894,7 @@ fn solution(
         sigma_b_over_a: var(2).map(f64::sqrt),
         sigma_c_over_a: sigma_c,
         sigma_aspect_deg: sigma_aspect,
+        sigma_sun_position_angle_deg: sigma_pa,
         sigma_lambda_deg: sigma_lambda,
         sigma_beta_deg: sigma_beta,
         equivalent_poles_deg,

@@ -352,6 +352,11 @@ fn analysis_seeds_lead_to_the_true_state() {
         equivalent <= 10.0,
         "pole {d} / nearest equivalent {equivalent}"
     );
+    // Both pole angles of the fixed geometry carry a standard error; the ecliptic ones do not.
+    for s in [best.sigma_aspect_deg, best.sigma_sun_position_angle_deg] {
+        assert!(s.is_some_and(|s| s.is_finite() && s > 0.0), "{s:?}");
+    }
+    assert!(best.sigma_lambda_deg.is_none() && best.sigma_beta_deg.is_none());
     assert!(inv.tumbler_minus_principal_axis_bic.unwrap() < -100.0);
 }
 
