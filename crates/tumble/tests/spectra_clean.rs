@@ -302,6 +302,20 @@ fn key() -> [(f64, f64); 8] {
     tumble::benchmark::ANSWER_KEY.map(|k| (k.freq_cpd, k.amplitude_mag))
 }
 
+/// The answer-key term nearest `freq_cpd`: its index, frequency and amplitude.
+fn nearest_key(freq_cpd: f64) -> (usize, f64, f64) {
+    let (i, &(f, a)) = key()
+        .iter()
+        .enumerate()
+        .min_by(|x, y| {
+            (x.1.0 - freq_cpd)
+                .abs()
+                .total_cmp(&(y.1.0 - freq_cpd).abs())
+        })
+        .unwrap();
+    (i, f, a)
+}
+
 /// A benchmark set of [`tumble::benchmark`] (the project's own seeded generator), unweighted.
 fn bench_series(name: &str) -> TimeSeries {
     let set = match name {
@@ -326,15 +340,7 @@ fn five_strongest_are_true(name: &str, method: SumMethod) {
     let merged = r.merged_components(HWHM_OVER_SIGMA * r.beam_sigma_cpd);
     let mut used = Vec::new();
     for c in &merged[..5] {
-        let (i, &(f, a)) = key()
-            .iter()
-            .enumerate()
-            .min_by(|x, y| {
-                (x.1.0 - c.freq_cpd)
-                    .abs()
-                    .total_cmp(&(y.1.0 - c.freq_cpd).abs())
-            })
-            .unwrap();
+        let (i, f, a) = nearest_key(c.freq_cpd);
         eprintln!(
             "{name}: {:.5} c/d amp {:.4} -> key {f} ({a}): {:+.4}/T, amplitude {:+.3}",
             c.freq_cpd,
@@ -406,15 +412,7 @@ fn bench_large_restored_peaks_have_the_answer_keys_powers() {
     let peaks = clean_peaks(&r, span);
     let mut used = Vec::new();
     for p in &peaks[..5] {
-        let (i, &(f, a)) = key()
-            .iter()
-            .enumerate()
-            .min_by(|x, y| {
-                (x.1.0 - p.freq_cpd)
-                    .abs()
-                    .total_cmp(&(y.1.0 - p.freq_cpd).abs())
-            })
-            .unwrap();
+        let (i, f, a) = nearest_key(p.freq_cpd);
         let want = (0.5 * a) * (0.5 * a);
         eprintln!(
             "large: peak {:.5} c/d power {:.4e} (SNR {:.0}) -> key {f}: power {want:.4e} ({:+.2}%)",
