@@ -18,8 +18,9 @@ use tumble::spectra::{
 };
 use tumble::timeseries::TimeSeries;
 
-use crate::csvio::{CsvColumns, csv_text, ensure_dir, read_series, write_atomic};
+use crate::csvio::{CsvColumns, csv_text, read_series, write_atomic};
 use crate::html::escape;
+use crate::output::{Staging, check_out};
 use crate::plot::{self, Panel, Series};
 use crate::progress_bar::Bar;
 
@@ -356,6 +357,7 @@ pub(crate) struct Prepared {
 
 /// Check the flags, load the series and build the analysis options (shared with `invert`).
 pub(crate) fn prepare(args: &AnalyzeArgs) -> Result<Prepared> {
+    check_out(&args.out)?;
     if let Some(f) = args.fmax_per_hour
         && !(f.is_finite() && f > 0.0)
     {
@@ -385,6 +387,11 @@ pub(crate) fn prepare(args: &AnalyzeArgs) -> Result<Prepared> {
         bail!("--published-period-hours must be positive, got {p}");
     }
     let loaded = load(args)?;
+    // The reader's warnings (file:line: message) and notes reach the terminal as well as
+    // summary.json.
+    for n in &loaded.notes {
+        eprintln!("note: {n}");
+    }
     let fit_data = FitData::new(&loaded.t_days, &loaded.mag, loaded.err.as_deref())?
         .with_groups(&loaded.block, &loaded.fit_offset)?;
     let opts = SearchOptions {
@@ -427,7 +434,6 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
         data: fit_data,
         options: analysis_opts,
     } = prepare(args)?;
-    ensure_dir(&args.out)?;
     let axis_ratios = analysis_opts.interpret.axis_ratios;
     let nominal = analysis_opts.interpret.nominal_semi_axes_km;
     let bar = Bar::new("two-period search");
@@ -474,7 +480,8 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
         &PeakOptions::for_span(series.span_days()),
     )?;
 
-    let out = |name: &str| args.out.join(name);
+    let stage = Staging::begin(&args.out)?;
+    let out = |name: &str| stage.join(name);
     write_outputs(&loaded, &fit_data, analysis, &readings, &cl, t0, &out)?;
 
     let best_two_bic = analysis.candidates.first().map_or(f64::NAN, |c| c.rank_bic);
@@ -578,6 +585,7 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
         args, &loaded, &fit_data, analysis, &readings, &peaks, &summary,
     );
     write_atomic(&out("report.html"), html.as_bytes())?;
+    stage.commit()?;
     if args.json {
         outln!("{text}");
     } else {
@@ -842,37 +850,33 @@ fn write_outputs(
         markers.push((per_hour(two.freqs_cpd[0]), "f1".to_string()));
         markers.push((per_hour(two.freqs_cpd[1]), "f2".to_string()));
     }
+    let panel = |title: &str, clean: bool, log_y| Panel {
+        title: title.into(),
+        x_label: "frequency [cycles/hour]",
+        y_label: "power [mag^2]",
+        series: vec![Series {
+            label: if clean { "clean" } else { "dirty" },
+            x: &f_per_hour,
+            y: if clean {
+                &cl.clean_power
+            } else {
+                &cl.dirty_power
+            },
+            points: false,
+            color: if clean { plot::BLUE } else { plot::GREY },
+            err: None,
+        }],
+        markers: markers.clone(),
+        invert_y: false,
+        log_y,
+    };
     plot::plot_panels(
         &out("spectrum"),
         &[
-            Panel {
-                title: "dirty spectrum".into(),
-                x_label: "frequency (cycles/hour)",
-                y_label: "power",
-                series: vec![Series {
-                    label: "dirty",
-                    x: &f_per_hour,
-                    y: &cl.dirty_power,
-                    points: false,
-                    color: plot::GREY,
-                }],
-                markers: markers.clone(),
-                invert_y: false,
-            },
-            Panel {
-                title: "CLEAN spectrum".into(),
-                x_label: "frequency (cycles/hour)",
-                y_label: "power",
-                series: vec![Series {
-                    label: "clean",
-                    x: &f_per_hour,
-                    y: &cl.clean_power,
-                    points: false,
-                    color: plot::BLUE,
-                }],
-                markers,
-                invert_y: false,
-            },
+            panel("dirty spectrum", false, false),
+            // The same on a log axis: weak combination lines beside the strong ones.
+            panel("dirty spectrum, log power", false, true),
+            panel("CLEAN spectrum", true, false),
         ],
     )?;
     let folded = folded_panels(adopted, data, &corrected);
@@ -881,7 +885,7 @@ fn write_outputs(
         .map(|(title, px, py, cx, cy)| Panel {
             title: title.clone(),
             x_label: "phase",
-            y_label: "mag",
+            y_label: "magnitude (zero points applied)",
             series: vec![
                 Series {
                     label: "data",
@@ -889,6 +893,7 @@ fn write_outputs(
                     y: py,
                     points: true,
                     color: plot::BLUE,
+                    err: loaded.err.as_deref(),
                 },
                 Series {
                     label: "fit",
@@ -896,10 +901,12 @@ fn write_outputs(
                     y: cy,
                     points: false,
                     color: plot::RED,
+                    err: None,
                 },
             ],
             markers: Vec::new(),
             invert_y: true,
+            log_y: false,
         })
         .collect();
     plot::plot_panels(&out("folded"), &panels)?;
@@ -924,9 +931,11 @@ fn write_outputs(
                 y: &resid_two,
                 points: true,
                 color: plot::BLUE,
+                err: loaded.err.as_deref(),
             }],
             markers: Vec::new(),
             invert_y: true,
+            log_y: false,
         }],
     )?;
     Ok(())

@@ -184,6 +184,10 @@ pub fn run_identify(args: &IdentifyArgs) -> Result<()> {
                         "alias of {:.5} (window {offset_cpd:+.3} c/d)",
                         a.parent_freq_cpd
                     ),
+                    AliasKind::Leakage { offset_cpd } => format!(
+                        "sidelobe of {:.5} (leakage {offset_cpd:+.4} c/d)",
+                        a.parent_freq_cpd
+                    ),
                 },
                 String::new(),
             ),

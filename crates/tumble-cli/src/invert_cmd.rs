@@ -19,8 +19,9 @@ use tumble::inversion::{
 use tumble::scattering::{HapkeParams, ScatteringLaw};
 
 use crate::analyze_cmd::{AnalyzeArgs, Prepared, input_is_alcdef, prepare};
-use crate::csvio::{csv_text, ensure_dir, write_atomic};
+use crate::csvio::{csv_text, write_atomic};
 use crate::html::escape;
+use crate::output::{Staging, check_out};
 use crate::plot::{BLUE, GREY, Panel, RED, Series, plot_panels};
 use crate::progress_bar::Bar;
 
@@ -86,6 +87,14 @@ pub struct InvertArgs {
     /// Fits polished to convergence per model kind (LAM, SAM, principal axis).
     #[arg(long, default_value_t = 4)]
     pub polished_per_model: usize,
+    /// When the best fit's reduced chi^2 exceeds this, search again from the best tumblers'
+    /// periods and every reading with the same allowed lines, with at least 12 short fits
+    /// per seed (a fit that misses real structure is often a wrong local minimum).
+    #[arg(long, value_name = "X", default_value_t = tumble::inversion::RESTART_REDUCED_CHI2)]
+    pub restart_above_reduced_chi2: f64,
+    /// Never restart the search, however poor the best fit.
+    #[arg(long)]
+    pub no_restart: bool,
     /// Extra seeds, each MODE:P_PHI_L,P_PSI in hours (MODE is LAM or SAM; PA:P for a
     /// principal-axis rotator), e.g. a published solution; repeat the flag for more.
     #[arg(long = "seed-hours", value_name = "MODE:P1[,P2]")]
@@ -274,6 +283,7 @@ fn solution_json(s: &Solution) -> Value {
         "delta_chi2": s.delta_chi2,
         "bic": s.bic,
         "n_parameters": s.n_parameters,
+        // The given seeds are counted first, then the restart's.
         "seed_index": s.seed_index,
         "profiles": s.profiles.as_ref().map(profiles_json),
     })
@@ -386,6 +396,7 @@ pub fn run_invert(args: &InvertArgs) -> Result<()> {
         random_starts: args.random_starts,
         fits_per_seed: args.fits_per_seed,
         polished_per_model: args.polished_per_model,
+        restart_above_reduced_chi2: (!args.no_restart).then_some(args.restart_above_reduced_chi2),
         ..InversionOptions::default()
     };
     opts.validate()?;
@@ -393,9 +404,7 @@ pub fn run_invert(args: &InvertArgs) -> Result<()> {
         bail!("--seeds must be at least 1");
     }
     let out = &args.data.out;
-    if out.exists() && !out.is_dir() {
-        bail!("--out {} exists and is not a folder", out.display());
-    }
+    check_out(out)?;
     let tables = read_tables(args)?;
     if tables.is_some() && args.phase_deg.is_some() {
         bail!("--phase-deg is for a fixed geometry; the ephemeris gives the phase angle");
@@ -527,15 +536,8 @@ pub fn run_invert(args: &InvertArgs) -> Result<()> {
         &inv_data,
         args.law.describe(),
     );
-    let stage = out.with_file_name(format!(
-        ".{}.tumble-invert-{}",
-        out.file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_else(|| "invert".into()),
-        std::process::id()
-    ));
-    let _ = fs::remove_dir_all(&stage);
-    ensure_dir(&stage)?;
+    let staging = Staging::begin(out)?;
+    let stage = staging.dir();
     let written = (|| -> Result<Vec<String>> {
         let mut names = vec!["solutions.json".to_string(), "times.csv".to_string()];
         if let Some(tables) = &tables {
@@ -596,6 +598,7 @@ pub fn run_invert(args: &InvertArgs) -> Result<()> {
                                 y,
                                 points: true,
                                 color: GREY,
+                                err: loaded.err.as_deref(),
                             },
                             Series {
                                 label: "model",
@@ -603,10 +606,12 @@ pub fn run_invert(args: &InvertArgs) -> Result<()> {
                                 y: &model,
                                 points: true,
                                 color: RED,
+                                err: None,
                             },
                         ],
                         markers: vec![],
                         invert_y: true,
+                        log_y: false,
                     },
                     Panel {
                         title: "residuals".into(),
@@ -618,9 +623,11 @@ pub fn run_invert(args: &InvertArgs) -> Result<()> {
                             y: &resid,
                             points: true,
                             color: BLUE,
+                            err: loaded.err.as_deref(),
                         }],
                         markers: vec![],
                         invert_y: false,
+                        log_y: false,
                     },
                 ],
             )?;
@@ -636,19 +643,8 @@ pub fn run_invert(args: &InvertArgs) -> Result<()> {
         names.push("report.html".into());
         Ok(names)
     })();
-    let names = match written {
-        Ok(n) => n,
-        Err(e) => {
-            let _ = fs::remove_dir_all(&stage);
-            return Err(e);
-        }
-    };
-    ensure_dir(out)?;
-    for name in &names {
-        fs::rename(stage.join(name), out.join(name))
-            .with_context(|| format!("cannot move {name} into {}", out.display()))?;
-    }
-    let _ = fs::remove_dir_all(&stage);
+    let names = written?;
+    staging.commit()?;
     if args.data.json {
         outln!("{}", serde_json::to_string_pretty(&summary)?);
     } else {
@@ -674,6 +670,14 @@ pub fn run_invert(args: &InvertArgs) -> Result<()> {
             );
         }
         outln!("{}", summary["verdict"].as_str().unwrap_or(""));
+        if !inv.restart_seeds.is_empty() {
+            outln!(
+                "the first pass fitted poorly (reduced chi^2 above {}): searched again from {} \
+                 readings with the best tumblers' lines",
+                args.restart_above_reduced_chi2,
+                inv.restart_seeds.len()
+            );
+        }
         outln!(
             "{} solutions from {} seeds in {elapsed:.1} s; wrote {} ({})",
             inv.solutions.len(),
@@ -715,6 +719,11 @@ fn summary_json(
         "zero_points": data.n_zero_points(),
         "seeds": seeds.len(),
         "seed_list": seeds.iter().map(|s| json!({
+            "mode": s.model.name(),
+            "p_phi_l_hours": s.p_phi_l_days * HOURS,
+            "p_psi_hours": finite(s.p_psi_days * HOURS),
+        })).collect::<Vec<_>>(),
+        "restart_seeds": inv.restart_seeds.iter().map(|s| json!({
             "mode": s.model.name(),
             "p_phi_l_hours": s.p_phi_l_days * HOURS,
             "p_psi_hours": finite(s.p_psi_days * HOURS),

@@ -32,6 +32,7 @@ mod html;
 mod identify_cmd;
 mod invert_cmd;
 mod observe_cmd;
+mod output;
 mod plot;
 mod progress_bar;
 mod recovery_cmd;

@@ -2,7 +2,6 @@
 //! (CSV and JSON), the summary by sampling pattern (JSON and Markdown) and the recovery curves.
 
 use std::fmt::Write as _;
-use std::fs;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -12,7 +11,8 @@ use tumble::recovery::{
     CaseResult, Pattern, PatternSummary, Rate, RecoveryOptions, Summary, run, summarize,
 };
 
-use crate::csvio::{ensure_dir, write_atomic};
+use crate::csvio::write_atomic;
+use crate::output::{Staging, check_out};
 use crate::plot::{self, Panel, Series};
 use crate::progress_bar::Bar;
 
@@ -54,13 +54,6 @@ fn parse_patterns(names: &[String]) -> Result<Vec<Pattern>> {
 
 /// Check the output folder before any work: it may exist (files are replaced) but must be a
 /// folder we can write.
-fn check_out(out: &Path) -> Result<()> {
-    if out.exists() && !out.is_dir() {
-        bail!("--out {} exists and is not a folder", out.display());
-    }
-    Ok(())
-}
-
 pub fn run_recovery(args: &RecoveryArgs) -> Result<()> {
     if args.cases == 0 {
         bail!("--cases must be at least 1");
@@ -87,24 +80,8 @@ pub fn run_recovery(args: &RecoveryArgs) -> Result<()> {
     bar.finish();
     let summary = summarize(&results);
 
-    // Everything is made in a temporary sibling folder, then moved in: a run leaves all its files
-    // or none.
-    let parent = args
-        .out
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    ensure_dir(parent)?;
-    let stage = parent.join(format!(
-        ".{}.tmp-{}",
-        args.out
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_else(|| "recovery".into()),
-        std::process::id()
-    ));
-    let _ = fs::remove_dir_all(&stage);
-    ensure_dir(&stage)?;
+    let staging = Staging::begin(&args.out)?;
+    let stage = staging.dir();
     let written = (|| -> Result<Vec<&'static str>> {
         write_atomic(&stage.join("cases.csv"), cases_csv(&results).as_bytes())?;
         write_atomic(
@@ -136,19 +113,8 @@ pub fn run_recovery(args: &RecoveryArgs) -> Result<()> {
             "recovery_snr.svg",
         ])
     })();
-    let names = match written {
-        Ok(n) => n,
-        Err(e) => {
-            let _ = fs::remove_dir_all(&stage);
-            return Err(e);
-        }
-    };
-    ensure_dir(&args.out)?;
-    for name in names {
-        fs::rename(stage.join(name), args.out.join(name))
-            .with_context(|| format!("cannot move {name} into {}", args.out.display()))?;
-    }
-    let _ = fs::remove_dir_all(&stage);
+    written?;
+    staging.commit()?;
     if args.json {
         outln!("{}", serde_json::to_string_pretty(&summary)?);
     } else {
@@ -363,6 +329,7 @@ fn plot_curves(stem: &Path, results: &[CaseResult], s: &Summary) -> Result<()> {
                     y: by,
                     points: true,
                     color: plot::BLUE,
+                    err: None,
                 },
                 Series {
                     label: "logistic fit",
@@ -370,10 +337,12 @@ fn plot_curves(stem: &Path, results: &[CaseResult], s: &Summary) -> Result<()> {
                     y: cy,
                     points: false,
                     color: plot::RED,
+                    err: None,
                 },
             ],
             markers: vec![(1.0, "SNR 10".into())],
             invert_y: false,
+            log_y: false,
         })
         .collect();
     if panels.is_empty() {

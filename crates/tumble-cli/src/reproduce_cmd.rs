@@ -30,6 +30,7 @@ use tumble::timeseries::TimeSeries;
 
 use crate::csvio::{csv_text, ensure_dir, write_atomic, write_columns};
 use crate::html::escape;
+use crate::output::{Staging, check_out};
 use crate::plot::{self, Panel, Series};
 use crate::progress_bar::Bar;
 
@@ -38,7 +39,7 @@ pub struct ReproduceArgs {
     /// Output folder.
     #[arg(long, default_value = "reproduce")]
     pub out: PathBuf,
-    /// Length of the ideal lightcurves, days (5-minute cadence).
+    /// Length of the ideal lightcurves, days (5-minute cadence), 2 to 1000.
     #[arg(long, default_value_t = 30.0)]
     pub days: f64,
     /// Seed of the simulated observations (case k uses seed + k).
@@ -290,10 +291,19 @@ fn ident_cells(p: &IdentifiedPeak) -> (String, String, String, String) {
     }
 }
 
+/// Longest `--days`: the ideal lightcurves hold 288 points a day at the 5-minute cadence, and
+/// every case keeps them with their spectra in memory; 1000 days is 288,000 points a case, the
+/// paper uses 30.
+const REPRODUCE_DAYS_MAX: f64 = 1000.0;
+
 pub fn run_reproduce(args: &ReproduceArgs) -> Result<()> {
-    if !(args.days.is_finite() && args.days >= 2.0) {
-        anyhow::bail!("--days must be at least 2, got {}", args.days);
+    if !(args.days.is_finite() && (2.0..=REPRODUCE_DAYS_MAX).contains(&args.days)) {
+        anyhow::bail!(
+            "--days must be between 2 and {REPRODUCE_DAYS_MAX}, got {}",
+            args.days
+        );
     }
+    check_out(&args.out)?;
     let bar = Bar::new("cases");
     bar.start(CASES.len() as u64);
     let mut results = Vec::new();
@@ -302,7 +312,14 @@ pub fn run_reproduce(args: &ReproduceArgs) -> Result<()> {
         bar.advance(1);
     }
     bar.finish();
-    write_outputs(&args.out, &results, args)
+    let stage = Staging::begin(&args.out)?;
+    write_outputs(stage.dir(), &results, args)?;
+    stage.commit()?;
+    eprintln!(
+        "wrote {} (report.html, table1/table2 .csv/.md, figures/, cases/)",
+        args.out.display()
+    );
+    Ok(())
 }
 
 fn write_outputs(out: &Path, results: &[CaseResult], args: &ReproduceArgs) -> Result<()> {
@@ -428,9 +445,11 @@ fn write_outputs(out: &Path, results: &[CaseResult], args: &ReproduceArgs) -> Re
                     y: &r.ideal_power,
                     points: false,
                     color: plot::BLUE,
+                    err: None,
                 }],
                 markers: markers(&r.identified[0].1),
                 invert_y: false,
+                log_y: false,
             })
             .collect();
         plot::plot_panels(&fig_dir.join(format!("figure{n_ideal}")), &ideal_panels)?;
@@ -467,11 +486,12 @@ fn write_outputs(out: &Path, results: &[CaseResult], args: &ReproduceArgs) -> Re
                 x_label: "time [days]",
                 y_label: "relative magnitude",
                 series: vec![
-                    Series { label: "ideal", x: it, y: im, points: false, color: plot::GREY },
-                    Series { label: "observed", x: ot, y: om, points: true, color: plot::BLUE },
+                    Series { label: "ideal", x: it, y: im, points: false, color: plot::GREY, err: None },
+                    Series { label: "observed", x: ot, y: om, points: true, color: plot::BLUE, err: None },
                 ],
                 markers: vec![],
                 invert_y: true,
+                log_y: false,
             })
             .collect();
         plot::plot_panels(&fig_dir.join(format!("figure{n_obs}")), &obs_panels)?;
@@ -487,9 +507,11 @@ fn write_outputs(out: &Path, results: &[CaseResult], args: &ReproduceArgs) -> Re
                     y: &r.dirty_power,
                     points: false,
                     color: plot::GREY,
+                    err: None,
                 }],
                 markers: vec![],
                 invert_y: false,
+                log_y: false,
             });
             spec_panels.push(Panel {
                 title: format!("{} clean spectrum", r.id),
@@ -501,9 +523,11 @@ fn write_outputs(out: &Path, results: &[CaseResult], args: &ReproduceArgs) -> Re
                     y: &r.clean_power,
                     points: false,
                     color: plot::RED,
+                    err: None,
                 }],
                 markers: markers(&r.identified[3].1),
                 invert_y: false,
+                log_y: false,
             });
         }
         plot::plot_panels(&fig_dir.join(format!("figure{n_spec}")), &spec_panels)?;
@@ -520,19 +544,17 @@ fn write_outputs(out: &Path, results: &[CaseResult], args: &ReproduceArgs) -> Re
                 y: &r.lambert_power,
                 points: false,
                 color: plot::BLUE,
+                err: None,
             }],
             markers: markers(&r.identified[1].1),
             invert_y: false,
+            log_y: false,
         })
         .collect();
     plot::plot_panels(&fig_dir.join("figure_lambert"), &lambert_panels)?;
 
     let html = report_html(out, results, args, &t1md, &t2md)?;
     write_atomic(&out.join("report.html"), html.as_bytes())?;
-    eprintln!(
-        "wrote {} (report.html, table1/table2 .csv/.md, figures/, cases/)",
-        out.display()
-    );
     Ok(())
 }
 
@@ -673,7 +695,14 @@ fn report_html(
     }
     h.push_str("<h2>Table 2: which signatures appear, beside the paper's</h2>");
     h.push_str(&md_to_html_table(t2md));
-    h.push_str("<h3>Discussion of the differences</h3><ul>");
+    h.push_str("<h3>Discussion of the differences</h3>");
+    h.push_str(
+        "<p>The paper lists the signatures it judged prominent in its figures; here every peak \
+         above 1e-3 of the strongest is tabulated, so weak signatures add cases. The geometries \
+         geo3 and geo4 are the paper's 'arbitrary' ones and are not given numerically there: the \
+         angles used here differ, and which signatures are strong depends strongly on the \
+         geometry (Section 3 of the paper).</p><ul>",
+    );
     for (label, _, paper_lam, paper_sam) in PAPER_TABLE2 {
         for (mode, paper) in [(Mode::Lam, paper_lam), (Mode::Sam, paper_sam)] {
             let ours: Vec<u8> = results
@@ -706,17 +735,32 @@ fn report_html(
                         Some(format!("case {c}: {:.1e}", p.relative_power))
                     })
                     .collect();
+                let list = |v: &[u8]| v.iter().map(u8::to_string).collect::<Vec<_>>().join(", ");
+                let mut parts = Vec::new();
+                if !extra.is_empty() {
+                    parts.push(format!(
+                        "found here but not listed by the paper in case{} {}{}",
+                        if extra.len() == 1 { "" } else { "s" },
+                        list(&extra),
+                        if powers.is_empty() {
+                            String::new()
+                        } else {
+                            format!(" (relative power {})", powers.join(", "))
+                        }
+                    ));
+                }
+                if !missing.is_empty() {
+                    parts.push(format!(
+                        "listed by the paper but not found here in case{} {}",
+                        if missing.len() == 1 { "" } else { "s" },
+                        list(&missing)
+                    ));
+                }
                 writeln!(
                     h,
-                    "<li>{label} in {mode} (ideal spectra): found here but not listed by the paper in cases {:?}{}; listed by the paper but not found here in cases {:?}. {}</li>",
-                    extra,
-                    if powers.is_empty() {
-                        String::new()
-                    } else {
-                        format!(" (relative power {})", powers.join(", "))
-                    },
-                    missing,
-                    explain(label, mode)
+                    "<li>{label} in {mode} (ideal spectra): {}.{}</li>",
+                    parts.join("; "),
+                    explain(label, mode).map_or(String::new(), |e| format!(" {e}"))
                 )?;
             }
         }
@@ -726,15 +770,13 @@ fn report_html(
     Ok(h)
 }
 
-/// A reason for a difference, where one can be given in general terms.
-fn explain(label: &str, mode: Mode) -> &'static str {
+/// A reason for a difference of one label, beyond the general one said once above the list.
+fn explain(label: &str, mode: Mode) -> Option<&'static str> {
     match (label, mode) {
         // (n_l, m_l) = (1, 1) in LAM; (1, 0) and (1, 2), i.e. m_s = -1 and 1, in SAM.
-        ("D", Mode::Lam) | ("A", Mode::Sam) | ("F", Mode::Sam) => {
-            "The ellipsoid's half-turn symmetry about the circulating axis forbids odd m in that convention (L for LAM, S for SAM), so this combination cannot appear for an ellipsoid."
-        }
-        _ => {
-            "The paper lists signatures it judged prominent in its figures; here every peak above 1e-3 of the strongest is tabulated, so weak signatures add cases. The geometries geo3 and geo4 are the paper's 'arbitrary' ones and are not given numerically there: the angles used here differ, and which signatures are strong depends strongly on the geometry (Section 3 of the paper)."
-        }
+        ("D", Mode::Lam) | ("A", Mode::Sam) | ("F", Mode::Sam) => Some(
+            "The ellipsoid's half-turn symmetry about the circulating axis forbids odd m in that convention (L for LAM, S for SAM), so this combination cannot appear for an ellipsoid.",
+        ),
+        _ => None,
     }
 }

@@ -277,11 +277,22 @@ impl Scenario {
                 "spin: {e} and {o} are two state forms; give one (periods, omega_rad_per_day, or energy_km2_per_day2 with momentum_km2_per_day or m2e_km2)"
             );
         }
+        // P_psi is one period in both conventions: `p_psi_days` pairs with either P_phi
+        // (`p_psi_l_days` is its name in the L pair, kept for older scenarios).
+        let (psi_l, psi_s) = match (
+            sp.p_phi_l_days.is_some(),
+            sp.p_phi_s_days.is_some(),
+            sp.p_psi_l_days,
+            sp.p_psi_days,
+        ) {
+            (true, false, None, Some(p)) => (Some(p), None),
+            (_, _, l, s) => (l, s),
+        };
         let state = match (
             sp.p_phi_l_days,
-            sp.p_psi_l_days,
+            psi_l,
             sp.p_phi_s_days,
-            sp.p_psi_days,
+            psi_s,
             sp.omega_rad_per_day,
         ) {
             (Some(a), Some(b), None, None, None) => SpinState::from_periods_l(&body, mode()?, a, b)
@@ -289,9 +300,23 @@ impl Scenario {
             (None, None, Some(a), Some(b), None) => SpinState::from_periods_s(&body, mode()?, a, b)
                 .context("spin (p_phi_s_days, p_psi_days)")?,
             // A resolved scenario (it has k2) records the mode of every form: that is not a conflict.
-            (None, None, None, None, _) if sp.mode.is_some() && sp.k2.is_none() => bail!(
-                "spin.mode applies to a state given by periods; omega_rad_per_day and (energy, momentum or m2e) determine the mode themselves"
-            ),
+            (None, None, None, None, w) if sp.mode.is_some() && sp.k2.is_none() => {
+                let energy_complete = sp.energy_km2_per_day2.is_some()
+                    && (sp.momentum_km2_per_day.is_some() || sp.m2e_km2.is_some());
+                if w.is_none() && !energy_complete {
+                    bail!(
+                        "spin: mode is given but no complete state: the periods (p_phi_l_days or p_phi_s_days with p_psi_days), or, without mode, omega_rad_per_day or energy_km2_per_day2 with momentum_km2_per_day or m2e_km2{}",
+                        if sp.energy_km2_per_day2.is_some() {
+                            " (energy_km2_per_day2 alone is not a state: it needs momentum_km2_per_day or m2e_km2)"
+                        } else {
+                            ""
+                        }
+                    )
+                }
+                bail!(
+                    "spin.mode applies to a state given by periods; omega_rad_per_day and (energy, momentum or m2e) determine the mode themselves"
+                )
+            }
             (None, None, None, None, Some(w)) => {
                 SpinState::from_omega(&body, w).context("spin.omega_rad_per_day")?
             }
@@ -309,7 +334,7 @@ impl Scenario {
                 }
             }
             _ => bail!(
-                "spin: the period keys go in pairs (p_phi_l_days with p_psi_l_days, or p_phi_s_days with p_psi_days), and only one state form may be given"
+                "spin: the period keys go in pairs (p_phi_l_days or p_phi_s_days with p_psi_days; p_psi_l_days is p_psi_days's older name in the L pair), and only one state form may be given"
             ),
         };
         let phi0 = self.spin.phi0_s_rad.unwrap_or(0.0);
@@ -406,18 +431,14 @@ impl Scenario {
                 w: sc.w.unwrap_or(1.0),
             },
             "hapke" => {
-                let mut hp = match sc
-                    .preset
-                    .as_deref()
-                    .unwrap_or("C-type")
-                    .to_ascii_uppercase()
-                    .as_str()
-                {
+                let given = sc.preset.as_deref().unwrap_or("C-type");
+                let mut hp = match given.to_ascii_uppercase().as_str() {
                     "C-TYPE" | "C" => HapkeParams::c_type(),
                     "S-TYPE" | "S" => HapkeParams::s_type(),
-                    other => {
-                        bail!("scattering.preset must be \"C-type\" or \"S-type\", got {other:?}")
-                    }
+                    // The value as written, not as compared.
+                    _ => bail!(
+                        "scattering.preset must be \"C-type\" or \"S-type\" (any case), got {given:?}"
+                    ),
                 };
                 if let Some(v) = sc.w {
                     hp.w = v;

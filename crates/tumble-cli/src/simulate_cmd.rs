@@ -6,7 +6,8 @@ use anyhow::{Context, Result};
 use clap::Args;
 use tumble::rendering::{Scene, render};
 
-use crate::csvio::{csv_text, ensure_dir, write_atomic};
+use crate::csvio::{csv_text, write_atomic};
+use crate::output::{Staging, check_out};
 use crate::plot::{self, Panel, Series};
 use crate::progress_bar::Bar;
 use crate::scenario::Scenario;
@@ -21,6 +22,7 @@ pub struct SimulateArgs {
 }
 
 pub fn run_simulate(args: &SimulateArgs) -> Result<()> {
+    check_out(&args.out)?;
     let text = std::fs::read_to_string(&args.scenario)
         .with_context(|| format!("cannot read {}", args.scenario.display()))?;
     let scenario = Scenario::parse(&text, &args.scenario)?;
@@ -39,12 +41,13 @@ pub fn run_simulate(args: &SimulateArgs) -> Result<()> {
         law: &resolved.law,
     };
     let bar = Bar::new("rendering");
-    let lc = render(&scene, &resolved.times_days, resolved.path, &bar)?;
+    let lc = render(&scene, &resolved.times_days, resolved.path, &bar)
+        .with_context(|| format!("{}: rendering", args.scenario.display()))?;
     bar.finish();
-    ensure_dir(&args.out)?;
+    let stage = Staging::begin(&args.out)?;
     let rows = (0..lc.time_days.len()).map(|k| vec![lc.time_days[k], lc.flux[k], lc.mag[k]]);
     write_atomic(
-        &args.out.join("lightcurve.csv"),
+        &stage.join("lightcurve.csv"),
         csv_text(&["time_days", "flux", "mag"], rows).as_bytes(),
     )?;
     let resolved_toml = format!(
@@ -52,37 +55,62 @@ pub fn run_simulate(args: &SimulateArgs) -> Result<()> {
         resolved.scenario.to_toml()?
     );
     write_atomic(
-        &args.out.join("scenario.resolved.toml"),
+        &stage.join("scenario.resolved.toml"),
         resolved_toml.as_bytes(),
     )?;
     let p = resolved.state.periods();
-    plot::plot_panels(
-        &args.out.join("lightcurve"),
-        &[Panel {
-            title: format!(
-                "{} {}: P_phi_L = {:.4} d, P_psi = {:.4} d, P_phi_S = {:.4} d",
-                resolved.state.mode(),
-                args.scenario
-                    .file_name()
-                    .map(|n| n.to_string_lossy().into_owned())
-                    .unwrap_or_default(),
-                p.phi_l_days,
-                p.psi_days,
-                p.phi_s_days
-            ),
-            x_label: "time [days]",
-            y_label: "relative magnitude",
-            series: vec![Series {
-                label: "lightcurve",
-                x: &lc.time_days,
-                y: &lc.mag,
-                points: false,
-                color: plot::BLUE,
-            }],
-            markers: vec![],
-            invert_y: true,
+    // A long lightcurve is a solid band at this width: the second panel shows the first three
+    // of the longest component period (P_phi_L, P_psi) in full.
+    let longest = [p.phi_l_days, p.psi_days]
+        .into_iter()
+        .filter(|v| v.is_finite() && *v > 0.0)
+        .fold(0.0, f64::max);
+    let t_first = lc.time_days.first().copied().unwrap_or(0.0);
+    let n_zoom = lc
+        .time_days
+        .iter()
+        .take_while(|&&t| t <= t_first + 3.0 * longest)
+        .count()
+        .max(2)
+        .min(lc.time_days.len());
+    let zoom_title = format!(
+        "the first {:.3} d (three times the longest period, {longest:.4} d)",
+        lc.time_days
+            .get(n_zoom.saturating_sub(1))
+            .map_or(0.0, |t| t - t_first)
+    );
+    let panel = |title: String, n: usize| Panel {
+        title,
+        x_label: "time [days]",
+        y_label: "relative magnitude",
+        series: vec![Series {
+            label: "lightcurve",
+            x: &lc.time_days[..n],
+            y: &lc.mag[..n],
+            points: false,
+            color: plot::BLUE,
+            err: None,
         }],
+        markers: vec![],
+        invert_y: true,
+        log_y: false,
+    };
+    let title = format!(
+        "{} {}: P_phi_L = {:.4} d, P_psi = {:.4} d, P_phi_S = {:.4} d",
+        resolved.state.mode(),
+        args.scenario
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default(),
+        p.phi_l_days,
+        p.psi_days,
+        p.phi_s_days
+    );
+    plot::plot_panels(
+        &stage.join("lightcurve"),
+        &[panel(title, lc.time_days.len()), panel(zoom_title, n_zoom)],
     )?;
+    stage.commit()?;
     let (lo, hi) = lc
         .mag
         .iter()

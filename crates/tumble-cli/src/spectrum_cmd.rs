@@ -13,7 +13,8 @@ use tumble::spectra::{
 };
 use tumble::timeseries::TimeSeries;
 
-use crate::csvio::{CsvColumns, csv_text, ensure_dir, read_series, write_atomic};
+use crate::csvio::{CsvColumns, csv_text, read_series, write_atomic};
+use crate::output::{Staging, check_out};
 use crate::plot::{self, Panel, Series};
 use crate::progress_bar::Bar;
 
@@ -38,6 +39,9 @@ pub struct SpectrumArgs {
     pub out: PathBuf,
     #[arg(long, value_enum, default_value_t = Method::LombScargle)]
     pub method: Method,
+    /// Plot the power on a logarithmic axis (weak lines beside strong ones; the CSV is the same).
+    #[arg(long)]
+    pub log_power: bool,
     /// Highest frequency, cycles/day.
     #[arg(long, default_value_t = 20.0)]
     pub fmax_cpd: f64,
@@ -141,6 +145,7 @@ type Computed = (
 );
 
 pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
+    check_out(&args.out)?;
     let read = read_series(&args.input, &args.columns)?;
     if read.skipped_rows > 0 {
         eprintln!(
@@ -176,11 +181,11 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
             args.fmin_cpd
         );
     }
-    ensure_dir(&args.out)?;
+    let method = sum_method(args)?;
     let span = series.span_days();
     let resolution = 1.0 / span;
-    let method = sum_method(args)?;
-    let out = |name: &str| args.out.join(name);
+    let stage = Staging::begin(&args.out)?;
+    let out = |name: &str| stage.join(name);
     let ls_opts = LombScargleOptions {
         method: match method {
             SumMethod::Direct => LsMethod::Direct,
@@ -391,9 +396,11 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
                 y: &extra_y,
                 points: false,
                 color: plot::GREY,
+                err: None,
             }],
             markers: vec![],
             invert_y: false,
+            log_y: false,
         });
     }
     let name = match args.method {
@@ -420,6 +427,7 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
             } else {
                 plot::BLUE
             },
+            err: None,
         }],
         markers: peaks
             .iter()
@@ -428,6 +436,7 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
             .map(|p| (p.freq_cpd, format!("{:.4}", p.freq_cpd)))
             .collect(),
         invert_y: false,
+        log_y: args.log_power,
     });
     plot::plot_panels(&out("spectrum"), &panels)?;
 
@@ -447,6 +456,7 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
         &out("summary.json"),
         serde_json::to_string_pretty(&summary)?.as_bytes(),
     )?;
+    stage.commit()?;
     eprintln!(
         "{} points over {:.3} d (resolution {:.5} c/d); {} peaks; wrote {}",
         series.len(),

@@ -16,17 +16,15 @@ pub struct SpinArgs {
     /// Rotation mode for a state given by periods: lam or sam.
     #[arg(long)]
     mode: Option<String>,
-    /// L-convention precession period P_phi_L (days); needs --p-psi-l-days.
+    /// L-convention precession period P_phi_L (days); needs --p-psi-days.
     #[arg(long)]
     p_phi_l_days: Option<f64>,
-    /// P_psi (days), the same in both conventions (eq 9); with --p-phi-l-days.
-    #[arg(long)]
-    p_psi_l_days: Option<f64>,
     /// S-convention precession period P_phi_S (days); needs --p-psi-days.
     #[arg(long)]
     p_phi_s_days: Option<f64>,
-    /// P_psi (days); with --p-phi-s-days.
-    #[arg(long)]
+    /// P_psi (days), the same in both conventions (eq 9); with --p-phi-l-days or
+    /// --p-phi-s-days (`--p-psi-l-days` is the same flag, kept for old scripts).
+    #[arg(long, alias = "p-psi-l-days")]
     p_psi_days: Option<f64>,
     /// Body angular velocity at t = 0, W_l,W_i,W_s in rad/day.
     #[arg(long, value_name = "WL,WI,WS", value_parser = parse_triple, allow_hyphen_values = true)]
@@ -86,11 +84,15 @@ fn state_from(args: &SpinArgs, body: &Body) -> Result<(SpinState, Option<PeriodS
             .context("a state given by periods needs --mode lam or --mode sam")?;
         name.parse::<Mode>().context("--mode")
     };
-    let l_pair = (args.p_phi_l_days, args.p_psi_l_days);
+    // One P_psi for both conventions: the P_phi given says which.
+    let l_pair = (args.p_phi_l_days, args.p_psi_days);
     let s_pair = (args.p_phi_s_days, args.p_psi_days);
+    if args.p_phi_l_days.is_some() && args.p_phi_s_days.is_some() {
+        bail!("give one of --p-phi-l-days and --p-phi-s-days (each with --p-psi-days)");
+    }
     let forms = [
-        l_pair.0.is_some() || l_pair.1.is_some(),
-        s_pair.0.is_some() || s_pair.1.is_some(),
+        l_pair.0.is_some() || (l_pair.1.is_some() && s_pair.0.is_none()),
+        s_pair.0.is_some(),
         args.omega_rad_per_day.is_some(),
         args.energy_km2_per_day2.is_some()
             || args.momentum_km2_per_day.is_some()
@@ -98,8 +100,8 @@ fn state_from(args: &SpinArgs, body: &Body) -> Result<(SpinState, Option<PeriodS
     ];
     if forms.iter().filter(|&&f| f).count() != 1 {
         bail!(
-            "give exactly one state: --p-phi-l-days with --p-psi-l-days, --p-phi-s-days with \
-             --p-psi-days, --omega-rad-per-day, or --energy-km2-per-day2 with --momentum-km2-per-day \
+            "give exactly one state: --p-phi-l-days or --p-phi-s-days with --p-psi-days, \
+             --omega-rad-per-day, or --energy-km2-per-day2 with --momentum-km2-per-day \
              or --m2e-km2"
         );
     }
@@ -108,13 +110,14 @@ fn state_from(args: &SpinArgs, body: &Body) -> Result<(SpinState, Option<PeriodS
         (
             forms[0],
             l_pair,
-            "--p-phi-l-days and --p-psi-l-days go together",
+            "--p-psi-days needs --p-phi-l-days or --p-phi-s-days, and each of those needs \
+             --p-psi-days",
             solve_periods_l,
         ),
         (
             forms[1],
             s_pair,
-            "--p-phi-s-days and --p-psi-days go together",
+            "--p-phi-s-days needs --p-psi-days",
             solve_periods_s,
         ),
     ];

@@ -37,7 +37,7 @@ fn spin_json_from_l_periods() {
         "lam",
         "--p-phi-l-days",
         "0.171",
-        "--p-psi-l-days",
+        "--p-psi-days",
         "0.493",
     ]);
     assert_eq!(v["mode"], "LAM");
@@ -177,7 +177,7 @@ fn impossible_periods_name_the_bound() {
         "lam",
         "--p-phi-l-days",
         "0.3",
-        "--p-psi-l-days",
+        "--p-psi-days",
         "0.4",
     ]);
     assert!(
@@ -202,7 +202,7 @@ fn bad_input_is_reported() {
         "lambda",
         "--p-phi-l-days",
         "0.2",
-        "--p-psi-l-days",
+        "--p-psi-days",
         "0.6",
     ]);
     assert!(err.contains("unknown rotation mode"), "{err}");
@@ -211,7 +211,7 @@ fn bad_input_is_reported() {
         "6,5,3",
         "--p-phi-l-days",
         "0.2",
-        "--p-psi-l-days",
+        "--p-psi-days",
         "0.6",
     ]);
     assert!(err.contains("--mode"), "{err}");
@@ -222,7 +222,7 @@ fn bad_input_is_reported() {
         "lam",
         "--p-phi-l-days",
         "nan",
-        "--p-psi-l-days",
+        "--p-psi-days",
         "0.6",
     ]);
     assert!(err.contains("P_phi_L"), "{err}");
@@ -239,6 +239,53 @@ fn bad_input_is_reported() {
     assert!(err.contains("outside [I_l, I_s]"), "{err}");
     let err = spin_fails(&["--moments-km2", "1,1,3", "--omega-rad-per-day", "1,2,3"]);
     assert!(err.contains("triangle inequality"), "{err}");
+    // One P_psi flag for both conventions (as identify has it); the P_phi says which.
+    let err = spin_fails(&[
+        "--semi-axes-km",
+        "6,5,3",
+        "--mode",
+        "lam",
+        "--p-psi-days",
+        "0.5",
+    ]);
+    assert!(
+        err.contains("--p-psi-days needs --p-phi-l-days or --p-phi-s-days"),
+        "{err}"
+    );
+    let err = spin_fails(&[
+        "--semi-axes-km",
+        "6,5,3",
+        "--mode",
+        "lam",
+        "--p-phi-l-days",
+        "0.2",
+        "--p-phi-s-days",
+        "0.2",
+        "--p-psi-days",
+        "0.5",
+    ]);
+    assert!(
+        err.contains("give one of --p-phi-l-days and --p-phi-s-days"),
+        "{err}"
+    );
+}
+
+/// `--p-psi-l-days`, the flag's old name, is the same flag.
+#[test]
+fn the_old_p_psi_flag_is_the_same_flag() {
+    let args = |psi: &str| {
+        spin_json(&[
+            "--semi-axes-km",
+            "6,5,3",
+            "--mode",
+            "lam",
+            "--p-phi-l-days",
+            "0.171",
+            psi,
+            "0.493",
+        ])
+    };
+    assert_eq!(args("--p-psi-l-days"), args("--p-psi-days"));
 }
 
 #[test]
@@ -325,7 +372,7 @@ fn negative_values_are_values() {
         "lam",
         "--p-phi-l-days",
         "-0.171",
-        "--p-psi-l-days",
+        "--p-psi-days",
         "0.493",
     ]);
     assert!(!err.contains("unexpected argument"), "{err}");
@@ -336,6 +383,82 @@ fn negative_values_are_values() {
         .unwrap();
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("--days must be at least 2, got -3"), "{err}");
+    assert!(
+        err.contains("--days must be between 2 and 1000, got -3"),
+        "{err}"
+    );
     assert!(!std::path::Path::new("never").exists());
+}
+
+/// The one output rule (`src/output.rs`): a run that fails, before its work or after it, leaves
+/// neither its output folder nor a staging folder; a run whose files cannot all be moved in (a
+/// folder where a file goes) moves none of them; and impossible outputs and `--days` are refused
+/// before any work.
+#[test]
+fn a_failed_run_leaves_no_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let listing = || {
+        let mut v: Vec<String> = std::fs::read_dir(dir.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    };
+    let fails = |args: &[&std::ffi::OsStr]| {
+        let o = tumble().args(args).output().unwrap();
+        assert!(!o.status.success(), "expected a failure: {args:?}");
+        String::from_utf8_lossy(&o.stderr).into_owned()
+    };
+    let os = |s: &str| std::ffi::OsString::from(s);
+    let p = |name: &str| dir.path().join(name).into_os_string();
+
+    // Constant magnitudes: analyze fails after reading and fitting.
+    let mut constant = String::from("time_days,mag\n");
+    let mut varying = String::from("time_days,mag\n");
+    for i in 0..200 {
+        let t = i as f64 * 0.013;
+        constant.push_str(&format!("{t},12.0\n"));
+        varying.push_str(&format!(
+            "{t},{}\n",
+            12.0 + 0.3 * (2.0 * 3.7 * std::f64::consts::PI * t).sin()
+        ));
+    }
+    std::fs::write(dir.path().join("constant.csv"), constant).unwrap();
+    std::fs::write(dir.path().join("varying.csv"), varying).unwrap();
+    let e = fails(&[&os("analyze"), &p("constant.csv"), &os("--out"), &p("a")]);
+    eprintln!("analyze: {e}");
+    assert_eq!(listing(), ["constant.csv", "varying.csv"]);
+
+    // A folder where spectrum.csv goes: the spectrum is computed, and nothing is moved in.
+    std::fs::create_dir_all(dir.path().join("s/spectrum.csv")).unwrap();
+    let e = fails(&[&os("spectrum"), &p("varying.csv"), &os("--out"), &p("s")]);
+    assert!(e.contains("in the way"), "{e}");
+    let inside: Vec<_> = std::fs::read_dir(dir.path().join("s")).unwrap().collect();
+    assert_eq!(inside.len(), 1, "{inside:?}");
+    assert_eq!(listing(), ["constant.csv", "s", "varying.csv"]);
+
+    // Refused before any work.
+    let e = fails(&[
+        &os("reproduce"),
+        &os("--days"),
+        &os("1e6"),
+        &os("--out"),
+        &p("r"),
+    ]);
+    assert!(e.contains("--days must be between 2 and 1000"), "{e}");
+    let scenario = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/lam_ellipsoid_fixed.toml")
+        .into_os_string();
+    let under_a_file = dir.path().join("constant.csv/x").into_os_string();
+    let e = fails(&[&os("simulate"), &scenario, &os("--out"), &under_a_file]);
+    assert!(e.contains("cannot be made"), "{e}");
+    let e = fails(&[
+        &os("spectrum"),
+        &p("varying.csv"),
+        &os("--out"),
+        &p("constant.csv"),
+    ]);
+    assert!(e.contains("is not a folder"), "{e}");
+    assert_eq!(listing(), ["constant.csv", "s", "varying.csv"]);
 }

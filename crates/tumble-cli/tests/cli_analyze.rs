@@ -294,3 +294,54 @@ fn csv_blocks_get_their_own_zero_points() {
         "{err}"
     );
 }
+
+/// An ALCDEF file cut short (its last block without the ENDDATA of the others): analyze reads
+/// it, and the reader's warning, with the file and line, reaches the terminal as well as
+/// summary.json.
+#[test]
+fn alcdef_warnings_reach_the_terminal() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut text = String::new();
+    for night in 0..3 {
+        text.push_str(
+            "STARTMETADATA\nOBJECTNAME=X\nDELIMITER=PIPE\nDIFFERMAGS=FALSE\nSTANDARD=TRANSFORMED\nENDMETADATA\n",
+        );
+        for i in 0..60 {
+            let t = 2_451_000.5 + f64::from(night) + 0.25 * f64::from(i) / 60.0;
+            let ph = std::f64::consts::TAU * t / 0.3;
+            let m = 15.0 + 0.2 * (2.0 * ph).cos() + 0.05 * ph.sin();
+            text.push_str(&format!("DATA={t:.6}|{m:.6}|0.01\n"));
+        }
+        if night < 2 {
+            text.push_str("ENDDATA\n");
+        }
+    }
+    let f = dir.path().join("cut.alcdef");
+    fs::write(&f, &text).unwrap();
+    let out = dir.path().join("a");
+    let o = tumble()
+        .arg("analyze")
+        .arg(&f)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    let last = text.lines().count();
+    assert!(
+        err.contains(&format!("note: {}:{last}: ", f.display())) && err.contains("cut short"),
+        "{err}"
+    );
+    let j: Value =
+        serde_json::from_str(&fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert!(
+        j["notes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|n| n.as_str().unwrap().contains("cut short")),
+        "{}",
+        j["notes"]
+    );
+}

@@ -93,6 +93,12 @@ fn reproduce_reduced_end_to_end() {
     ] {
         assert!(report.contains(needle), "report lacks {needle}");
     }
+    // The discussion says its general reason once, and no item lists an empty set of cases.
+    assert_eq!(report.matches("judged prominent").count(), 1);
+    assert!(
+        !report.contains("cases []"),
+        "an empty case list in the discussion"
+    );
     for f in 1..=6 {
         assert!(out.join("figures").join(format!("figure{f}.png")).is_file());
     }

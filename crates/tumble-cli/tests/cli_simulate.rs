@@ -95,6 +95,18 @@ fn issue_scenario_and_its_resolved_form() {
         rows,
         read_lightcurve(&dir.path().join("r.toml.out/lightcurve.csv"))
     );
+    // P_psi under its one name, p_psi_days, pairs with p_phi_l_days too: the same lightcurve.
+    let renamed = ISSUE_SCENARIO.replace("p_psi_l_days", "p_psi_days");
+    let out3 = simulate(dir.path(), "p.toml", &renamed);
+    assert!(
+        out3.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out3.stderr)
+    );
+    assert_eq!(
+        rows,
+        read_lightcurve(&dir.path().join("p.toml.out/lightcurve.csv"))
+    );
 }
 
 #[test]
@@ -233,7 +245,26 @@ fn arbitrary_times_from_a_file() {
 #[test]
 fn scenario_errors_name_the_key() {
     let dir = tempfile::tempdir().unwrap();
-    let cases: [(&str, &str, &[&str]); 12] = [
+    let cases: [(&str, &str, &[&str]); 14] = [
+        (
+            "mode with an incomplete energy form",
+            &ISSUE_SCENARIO.replace(
+                "p_phi_l_days = 0.171\np_psi_l_days = 0.493",
+                "energy_km2_per_day2 = 8502.8",
+            ),
+            &[
+                "no complete state",
+                "energy_km2_per_day2 alone is not a state: it needs momentum_km2_per_day or m2e_km2",
+            ],
+        ),
+        (
+            "unknown Hapke preset, echoed as written",
+            &ISSUE_SCENARIO.replace(
+                "law = \"lambert\"",
+                "law = \"hapke\"\npreset = \"x-type\"",
+            ),
+            &["scattering.preset", "got \"x-type\""],
+        ),
         (
             "energy beside periods",
             &ISSUE_SCENARIO.replace(

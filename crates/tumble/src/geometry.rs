@@ -235,9 +235,14 @@ impl PositionTable {
             }
             match pending {
                 None => {
-                    // Velocity and light-time lines of VEC_TABLE >= 2 follow the positions.
+                    // Velocity and light-time lines of VEC_TABLE >= 2 follow the positions:
+                    // labelled (`VX= ..`, `LT= ..`) or, with VEC_LABELS = NO, bare numbers. An epoch
+                    // line holds one number (the JD; its calendar date does not parse as one).
                     if line.starts_with(|c: char| c.is_ascii_alphabetic()) && !line.starts_with('X')
                     {
+                        continue;
+                    }
+                    if numbers(line).len() >= 2 {
                         continue;
                     }
                     let first = line
@@ -551,6 +556,11 @@ mod tests {
         let b = PositionTable::from_horizons("csv", csv).unwrap();
         assert_eq!(a.jd, b.jd);
         assert_eq!(a.position_au, b.position_au);
+        // VEC_LABELS = NO: the velocity and light-time lines are bare numbers too.
+        let bare = "$$SOE\n2458051.500000000 = A.D. 2017-Oct-25 00:00:00.0000 TDB \n   1.2E+00  5.6E-01  1.9E-02\n  -1.0E-02  2.0E-03  3.0E-04\n   5.7E-03  9.9E-01 -2.1E-04\n2458054.166666667 = A.D. 2017-Oct-27 16:00:00.0000 TDB \n   1.3E+00  5.7E-01  4.2E-02\n  -1.1E-02  2.1E-03  3.1E-04\n   5.8E-03  9.8E-01 -2.2E-04\n$$EOE\n";
+        let d = PositionTable::from_horizons("bare", bare).unwrap();
+        assert_eq!(d.jd, b.jd);
+        assert_eq!(d.position_au, b.position_au);
         let km = csv.replace("1.2E+00", "1.795174448E+08");
         let c =
             PositionTable::from_horizons("km", &format!("Output units    : KM-S\n{km}")).unwrap();

@@ -51,6 +51,14 @@
 //! a grid of its standard error, everything else refitted (a check of the covariance where the
 //! minimum is not quadratic).
 //!
+//! When the best fit is poor (reduced chi^2 above
+//! [`InversionOptions::restart_above_reduced_chi2`]), the search has often stopped in a wrong
+//! minimum: at the right lines read wrongly (in a LAM, `(f_phi, f_psi)` and
+//! `(f_phi, f_psi + f_phi / 2)` allow the same lines, [`same_line_pairs`]), or at the right periods
+//! with a wrong shape and pole. It then runs once more from the best tumblers' periods and every
+//! reading with the same allowed lines, with more short fits per seed, and the minima of both
+//! passes compete.
+//!
 //! A fixed geometry leaves four poles that make the same lightcurve ([`equivalent_poles`]); each
 //! solution lists them, and two solutions that differ only by them are one minimum. With an
 //! ephemeris they are listed too (as ecliptic `lambda, beta`), but they are distinct minima.
@@ -963,8 +971,24 @@ pub struct InversionOptions {
     pub facet_resolution: usize,
     /// Solutions (best first) given chi^2 profiles of their two periods.
     pub profiled: usize,
+    /// When the best fit's reduced chi^2 exceeds this, the search restarts from the best
+    /// [`RESTART_SOLUTIONS`] tumblers' periods and every reading with the same allowed lines
+    /// ([`same_line_pairs`]), with at least [`RESTART_FITS_PER_SEED`] short fits per seed;
+    /// `None` never restarts.
+    pub restart_above_reduced_chi2: Option<f64>,
     pub seed: u64,
 }
+
+/// Default of [`InversionOptions::restart_above_reduced_chi2`]. A model that fits, with the
+/// stated errors, has a reduced chi^2 of `1 +- sqrt(2 / nu)` (0.045 at 1000 points): 1.5 is more
+/// than 10 of those widths, a fit that misses real structure (a wrong local minimum, or a body
+/// that is not an ellipsoid; then the restart only costs time).
+pub const RESTART_REDUCED_CHI2: f64 = 1.5;
+/// Distinct tumbler minima whose periods seed the restart.
+pub const RESTART_SOLUTIONS: usize = 2;
+/// Short fits per restart seed, at least (or [`InversionOptions::fits_per_seed`] if more): a
+/// wrong minimum at the right periods is a wrong shape or pole, which more starts reach.
+pub const RESTART_FITS_PER_SEED: usize = 12;
 
 impl Default for InversionOptions {
     fn default() -> Self {
@@ -979,6 +1003,7 @@ impl Default for InversionOptions {
             law: ScatteringLaw::LommelSeeliger { w: 0.1 },
             facet_resolution: 12,
             profiled: 1,
+            restart_above_reduced_chi2: Some(RESTART_REDUCED_CHI2),
             seed: 1,
         }
     }
@@ -1013,6 +1038,15 @@ impl InversionOptions {
                     reason: "must be at least 1",
                 });
             }
+        }
+        if let Some(r) = self.restart_above_reduced_chi2
+            && !(r.is_finite() && r > 1.0)
+        {
+            return Err(InversionError::InvalidOption {
+                name: "restart_above_reduced_chi2",
+                value: r,
+                reason: "must be finite and above 1",
+            });
         }
         if !(self.noise_widths.is_finite() && self.noise_widths > 0.0) {
             return Err(InversionError::InvalidOption {
@@ -1142,6 +1176,10 @@ pub struct Inversion {
     pub tumbler_minus_principal_axis_bic: Option<f64>,
     /// chi^2 threshold used (absolute).
     pub chi2_threshold: f64,
+    /// The seeds of the restart ([`InversionOptions::restart_above_reduced_chi2`]), empty when
+    /// the first pass fitted well; a solution's `seed_index` counts the given seeds first, then
+    /// these.
+    pub restart_seeds: Vec<Seed>,
     pub starts_evaluated: usize,
     pub local_fits: usize,
     pub model_evaluations_estimate: usize,
@@ -1229,6 +1267,61 @@ pub fn alternative_seeds(
         }
     }
     Ok(kept.into_iter().map(seed_of_reading).collect())
+}
+
+/// Largest integer coefficient of the bases of [`same_line_pairs`].
+pub const SAME_LINE_MAX_COEFFICIENT: i64 = 1;
+
+/// The readings `(mode, f_phi_L, f_psi)`, in either mode, whose allowed lines are the same set of
+/// frequencies as those of `(mode, f_phi_cpd, f_psi_cpd)`, the reading itself first.
+///
+/// An ellipsoid's lightcurve holds only the lines that its selection rule allows
+/// ([`crate::signatures::ellipsoid_forbids`]): `n f_phi + m f_psi` with `m` even in a LAM, with
+/// `n + m` even in a SAM. Those lines form the lattice `<g1, g2>` with `(g1, g2)` =
+/// `(f_phi, 2 f_psi)` (LAM) or `(f_phi + f_psi, f_phi - f_psi)` (SAM), so every basis `(u, v)` of
+/// it, `(u, v) = (a g1 + b g2, c g1 + d g2)` with `|ad - bc| = 1`, is a reading with the same
+/// lines: LAM `(u, v / 2)`, SAM `((u + v) / 2, (u - v) / 2)`. A spectrum cannot tell these apart
+/// (in a LAM, `(f_phi, f_psi)` and `(f_phi, f_psi + f_phi / 2)` have the same lines); their
+/// amplitudes, which the physical model predicts, can. Coefficients up to
+/// [`SAME_LINE_MAX_COEFFICIENT`] in size, both frequencies positive, `f_psi` at least half a cycle
+/// over the span.
+pub fn same_line_pairs(
+    mode: Mode,
+    f_phi_cpd: f64,
+    f_psi_cpd: f64,
+    span_days: f64,
+) -> Vec<(Mode, f64, f64)> {
+    let (g1, g2) = match mode {
+        Mode::Lam => (f_phi_cpd, 2.0 * f_psi_cpd),
+        Mode::Sam => (f_phi_cpd + f_psi_cpd, f_phi_cpd - f_psi_cpd),
+    };
+    let k = SAME_LINE_MAX_COEFFICIENT;
+    let mut out: Vec<(Mode, f64, f64)> = vec![(mode, f_phi_cpd, f_psi_cpd)];
+    for a in -k..=k {
+        for b in -k..=k {
+            for c in -k..=k {
+                for d in -k..=k {
+                    if (a * d - b * c).abs() != 1 {
+                        continue;
+                    }
+                    let u = a as f64 * g1 + b as f64 * g2;
+                    let v = c as f64 * g1 + d as f64 * g2;
+                    for (m, fp, fs) in [
+                        (Mode::Lam, u, v / 2.0),
+                        (Mode::Sam, (u + v) / 2.0, (u - v) / 2.0),
+                    ] {
+                        let dup = out.iter().any(|&(q, x, y)| {
+                            q == m && (x / fp - 1.0).abs() < 1e-9 && (y / fs - 1.0).abs() < 1e-9
+                        });
+                        if fp > 0.0 && fs > 0.0 && fs * span_days >= 0.5 && !dup {
+                            out.push((m, fp, fs));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    out
 }
 
 /// Largest integer coefficient of the lattice seeds ([`lattice_seeds`]).
@@ -1426,40 +1519,36 @@ fn seed_starts(
     starts
 }
 
-/// The global search (module docs).
-pub fn invert(
-    data: &InversionData,
+/// What one pass of the search found, and what it cost.
+struct Pass {
+    fits: Vec<(usize, LocalFit)>,
+    starts_evaluated: usize,
+    local_fits: usize,
+    evals: usize,
+    facet_evals: usize,
+}
+
+/// One pass of the search (module docs): the starts of every seed scored, short fits from the
+/// best of each, the best distinct ones of each model kind polished (and refitted with the facet
+/// law when it is not the closed form's). Seed `i` is reported as `first_index + i`.
+#[allow(clippy::too_many_arguments)]
+fn search_pass(
+    search: &InversionData,
+    final_data: &InversionData,
     seeds: &[Seed],
+    first_index: usize,
     opts: &InversionOptions,
+    space: Space,
+    fit_phase: bool,
     progress: &dyn Progress,
-) -> Result<Inversion, InversionError> {
-    opts.validate()?;
-    if seeds.is_empty() {
-        return Err(InversionError::NoSeeds);
-    }
-    for (i, s) in seeds.iter().enumerate() {
-        check_seed(i, s)?;
-    }
-    let space = Space {
-        ecliptic: data.ephemeris.is_some(),
-        min_ratio: opts.min_axis_ratio,
-    };
-    let fit_phase = opts.phase_deg.is_none() && !space.ecliptic;
-    // The search runs on the closed form; the final fits on the chosen law.
-    let mut search_data = data.clone();
-    search_data.facets = None;
-    let final_data = if opts.uses_facets() {
-        data.with_facet_law(opts.law.clone(), opts.facet_resolution)?
-    } else {
-        search_data.clone()
-    };
-    let search = &search_data;
+) -> Pass {
     let polishing = usize::from(opts.uses_facets());
     progress.start((seeds.len() * opts.fits_per_seed) as u64);
     let per_seed: Vec<(usize, Vec<(f64, ModelParams)>)> = seeds
         .par_iter()
         .enumerate()
-        .map(|(si, s)| {
+        .map(|(i, s)| {
+            let si = first_index + i;
             let mut scored: Vec<(f64, ModelParams)> = seed_starts(search, s, si, opts, space)
                 .into_iter()
                 .map(|p| (search.chi2(&p), p))
@@ -1549,7 +1638,7 @@ pub fn invert(
             .par_iter()
             .filter_map(|(si, f)| {
                 let free = free_indices(f.params.model, fit_phase);
-                local_fit(&final_data, &f.params, &free, LM_MAX_ITERATIONS, space).map(|g| (*si, g))
+                local_fit(final_data, &f.params, &free, LM_MAX_ITERATIONS, space).map(|g| (*si, g))
             })
             .collect();
         facet_evals = fits
@@ -1564,21 +1653,145 @@ pub fn invert(
         .map(|(_, f)| f.iterations * (f.free.len() + 2))
         .sum::<usize>()
         + starts_evaluated;
+    Pass {
+        fits,
+        starts_evaluated,
+        local_fits,
+        evals,
+        facet_evals,
+    }
+}
+
+/// The global search (module docs).
+pub fn invert(
+    data: &InversionData,
+    seeds: &[Seed],
+    opts: &InversionOptions,
+    progress: &dyn Progress,
+) -> Result<Inversion, InversionError> {
+    opts.validate()?;
+    if seeds.is_empty() {
+        return Err(InversionError::NoSeeds);
+    }
+    for (i, s) in seeds.iter().enumerate() {
+        check_seed(i, s)?;
+    }
+    let space = Space {
+        ecliptic: data.ephemeris.is_some(),
+        min_ratio: opts.min_axis_ratio,
+    };
+    let fit_phase = opts.phase_deg.is_none() && !space.ecliptic;
+    // The search runs on the closed form; the final fits on the chosen law.
+    let mut search_data = data.clone();
+    search_data.facets = None;
+    let final_data = if opts.uses_facets() {
+        data.with_facet_law(opts.law.clone(), opts.facet_resolution)?
+    } else {
+        search_data.clone()
+    };
+    let first = search_pass(
+        &search_data,
+        &final_data,
+        seeds,
+        0,
+        opts,
+        space,
+        fit_phase,
+        progress,
+    );
     let n = data.len();
     let n_zero = data.n_zero_points();
-    let mut sols: Vec<Solution> = fits
-        .into_iter()
-        .filter(|(_, f)| f.chi2.is_finite())
-        .map(|(si, f)| solution(si, &f, n, n_zero, final_data.ephemeris.as_ref()))
-        .collect();
-    if sols.is_empty() {
-        return Err(InversionError::NoSolution);
-    }
-    sols.sort_by(|a, b| {
+    let to_solutions = |fits: Vec<(usize, LocalFit)>| -> Vec<Solution> {
+        fits.into_iter()
+            .filter(|(_, f)| f.chi2.is_finite())
+            .map(|(si, f)| solution(si, &f, n, n_zero, final_data.ephemeris.as_ref()))
+            .collect()
+    };
+    let by_chi2 = |a: &Solution, b: &Solution| {
         a.chi2
             .total_cmp(&b.chi2)
             .then(a.seed_index.cmp(&b.seed_index))
-    });
+    };
+    let mut sols = to_solutions(first.fits);
+    sols.sort_by(by_chi2);
+    let (mut starts_evaluated, mut local_fits, mut evals, mut facet_evals) = (
+        first.starts_evaluated,
+        first.local_fits,
+        first.evals,
+        first.facet_evals,
+    );
+    // A poor best fit: the search restarts, deeper, from the best tumblers' periods and every
+    // pair whose allowed lines are the same.
+    let mut restart_seeds = Vec::new();
+    let span_days = data
+        .t_days()
+        .iter()
+        .copied()
+        .fold(f64::NEG_INFINITY, f64::max)
+        - data.t_days().iter().copied().fold(f64::INFINITY, f64::min);
+    if let Some(limit) = opts.restart_above_reduced_chi2
+        && sols.first().is_some_and(|s| s.reduced_chi2 > limit)
+    {
+        let mut from: Vec<&Solution> = Vec::new();
+        for s in sols
+            .iter()
+            .filter(|s| matches!(s.params.model, RotationModel::Tumbler(_)))
+        {
+            if from.len() == RESTART_SOLUTIONS {
+                break;
+            }
+            if !from.iter().any(|k| same_minimum(k, s)) {
+                from.push(s);
+            }
+        }
+        for s in from {
+            let RotationModel::Tumbler(mode) = s.params.model else {
+                continue;
+            };
+            let (f_phi, f_psi) = (1.0 / s.params.p_phi_l_days, 1.0 / s.params.p_psi_days);
+            for (m, fp, fs) in same_line_pairs(mode, f_phi, f_psi, span_days) {
+                let dup = restart_seeds.iter().any(|q: &Seed| {
+                    q.model == RotationModel::Tumbler(m)
+                        && (q.p_phi_l_days * fp - 1.0).abs() < 1e-9
+                        && (q.p_psi_days * fs - 1.0).abs() < 1e-9
+                });
+                if !dup {
+                    restart_seeds.push(Seed {
+                        model: RotationModel::Tumbler(m),
+                        p_phi_l_days: 1.0 / fp,
+                        p_psi_days: 1.0 / fs,
+                        b_over_a: s.params.b_over_a,
+                        c_over_a: s.params.c_over_a,
+                        aspect_deg: s.params.aspect_deg,
+                        sun_position_angle_deg: s.params.sun_position_angle_deg,
+                    });
+                }
+            }
+        }
+        let deeper = InversionOptions {
+            fits_per_seed: opts.fits_per_seed.max(RESTART_FITS_PER_SEED),
+            ..opts.clone()
+        };
+        let second = search_pass(
+            &search_data,
+            &final_data,
+            &restart_seeds,
+            seeds.len(),
+            &deeper,
+            space,
+            fit_phase,
+            progress,
+        );
+        starts_evaluated += second.starts_evaluated;
+        local_fits += second.local_fits;
+        evals += second.evals;
+        facet_evals += second.facet_evals;
+        sols.extend(to_solutions(second.fits));
+        sols.sort_by(by_chi2);
+    }
+    if sols.is_empty() {
+        return Err(InversionError::NoSolution);
+    }
     let best_pa = sols
         .iter()
         .find(|s| s.params.model == RotationModel::PrincipalAxis)
@@ -1630,6 +1843,7 @@ pub fn invert(
         best_principal_axis: best_pa,
         tumbler_minus_principal_axis_bic: diff,
         chi2_threshold: threshold,
+        restart_seeds,
         starts_evaluated,
         local_fits,
         model_evaluations_estimate: evals,

@@ -2070,3 +2070,28 @@ proptest! {
         exercise(&bytes);
     }
 }
+
+/// A file cut at a line boundary: its last block lacks the ENDDATA that ends its other blocks,
+/// which is warned of (at the last line, naming the block) with the points kept; a file with no
+/// ENDDATA at all (as some exports write) and a whole file give no such warning.
+#[test]
+fn a_file_cut_short_is_warned_of() {
+    let whole = format!("{}{}", block(&[], DATA), block(&[], DATA));
+    assert!(ok(&whole).warnings.is_empty());
+    let cut = whole.strip_suffix("ENDDATA\n").unwrap();
+    let f = ok(cut);
+    assert_eq!(f.blocks.len(), 2);
+    assert_eq!(f.blocks[1].points.len(), DATA.len());
+    assert_eq!(f.warnings.len(), 1, "{:#?}", f.warnings);
+    let w = &f.warnings[0];
+    assert_eq!(w.line, cut.lines().count());
+    assert!(w.message.contains("cut short"), "{}", w.message);
+    assert!(
+        w.message
+            .contains(&format!("line {}", f.blocks[1].start_line)),
+        "{}",
+        w.message
+    );
+    let none = whole.replace("ENDDATA\n", "");
+    assert!(ok(&none).warnings.is_empty(), "{:#?}", ok(&none).warnings);
+}

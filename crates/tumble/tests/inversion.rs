@@ -709,3 +709,153 @@ fn alternative_lattices_seed_the_truth_when_the_adopted_pair_is_an_alias() {
             .is_empty()
     );
 }
+
+/// Relative tolerance for two line frequencies to be one: the lines are sums of at most 48
+/// products of O(1) frequencies (rounding ~1e-14), while two distinct lines of these incommensurate
+/// pairs with coefficients up to 24 lie at least ~1e-6 apart.
+const SAME_LINE_REL: f64 = 1e-9;
+
+/// The positive allowed lines of a reading (by the selection rule as `signatures` states it) with
+/// coefficients up to `k`.
+fn allowed_lines(mode: Mode, f_phi: f64, f_psi: f64, k: i32) -> Vec<f64> {
+    let mut v = Vec::new();
+    for n in -k..=k {
+        for m in -k..=k {
+            let f = n as f64 * f_phi + m as f64 * f_psi;
+            if f > 0.0 && !tumble::signatures::ellipsoid_forbids(mode, n, m) {
+                v.push(f);
+            }
+        }
+    }
+    v
+}
+
+/// `same_line_pairs`: every reading it returns has exactly the allowed lines of the reading it
+/// came from: each of its lines up to order 4 is an allowed line of the other (found up to order
+/// 24), both ways, so neither set is a subset of the other. It holds the reading itself first,
+/// the LAM half-shift `(f_phi, f_psi + f_phi / 2)`, readings in the other mode, and not the
+/// sublattice `(f_phi, 2 f_psi)`.
+#[test]
+fn same_line_pairs_have_the_same_allowed_lines() {
+    let covers = |lines: &[f64], of: &[f64]| {
+        lines
+            .iter()
+            .all(|f| of.iter().any(|g| (f / g - 1.0).abs() < SAME_LINE_REL))
+    };
+    for (mode, f_phi, f_psi) in [
+        (Mode::Lam, 0.53602, 0.38645),
+        (Mode::Sam, 0.86743, 0.127182),
+    ] {
+        let pairs = tumble::inversion::same_line_pairs(mode, f_phi, f_psi, 60.0);
+        assert_eq!(pairs[0], (mode, f_phi, f_psi));
+        assert!(pairs.len() > 4, "{pairs:?}");
+        assert!(
+            pairs.iter().any(|p| p.0 != mode),
+            "the other mode: {pairs:?}"
+        );
+        let base_small = allowed_lines(mode, f_phi, f_psi, 4);
+        let base_wide = allowed_lines(mode, f_phi, f_psi, 24);
+        for &(m, fp, fs) in &pairs {
+            assert!(fp > 0.0 && fs * 60.0 >= 0.5);
+            let small = allowed_lines(m, fp, fs, 4);
+            let wide = allowed_lines(m, fp, fs, 24);
+            assert!(
+                covers(&small, &base_wide),
+                "{m:?} ({fp}, {fs}) has a line {mode:?} lacks"
+            );
+            assert!(
+                covers(&base_small, &wide),
+                "{m:?} ({fp}, {fs}) lacks a line of {mode:?}"
+            );
+        }
+        let has = |m: Mode, fp: f64, fs: f64| {
+            pairs.iter().any(|&(q, x, y)| {
+                q == m
+                    && (x / fp - 1.0).abs() < SAME_LINE_REL
+                    && (y / fs - 1.0).abs() < SAME_LINE_REL
+            })
+        };
+        assert!(
+            !has(mode, f_phi, 2.0 * f_psi),
+            "a sublattice is not the same lines"
+        );
+        if mode == Mode::Lam {
+            assert!(has(Mode::Lam, f_phi, f_psi + f_phi / 2.0));
+        }
+    }
+}
+
+/// The restart: seeded only with the LAM half-shift of the truth (the same allowed lines, other
+/// amplitudes), the first pass ends in a poor fit (reduced chi^2 above the restart level); with
+/// the restart on, the search restarts from the readings with the same lines and reaches the
+/// truth's minimum: chi^2 no worse than at the true parameters (plus 1, rounding of a minimum's
+/// depth), reduced chi^2 within 5 sqrt(2 / nu) of 1, and both periods within 5 of their stated
+/// sigmas.
+#[test]
+fn a_poor_fit_restarts_from_the_readings_with_the_same_lines() {
+    let p = truth_lam();
+    let (t, _) = nightly(5, 1.0, 6.0, 10.0);
+    let m = model_mag(&p, &t).unwrap();
+    let sigma = 0.01;
+    let fd = FitData::new(&t, &noisy(&m, sigma, 7), Some(&vec![sigma; t.len()])).unwrap();
+    let data = InversionData::from_fit_data(&fd).unwrap();
+    let (f_phi, f_psi) = (1.0 / p.p_phi_l_days, 1.0 / p.p_psi_days);
+    let wrong = Seed {
+        p_psi_days: 1.0 / (f_psi - f_phi / 2.0),
+        ..seed_near(&p, [0.6, 0.4], [60.0, 90.0])
+    };
+    let opts = InversionOptions {
+        phase_deg: Some(p.phase_deg),
+        random_starts: 8,
+        restart_above_reduced_chi2: None,
+        ..InversionOptions::default()
+    };
+    let first = invert(&data, &[wrong], &opts, &NoProgress).unwrap();
+    let b = &first.solutions[0];
+    eprintln!(
+        "without the restart: {:?} chi2r {}",
+        b.params, b.reduced_chi2
+    );
+    assert!(first.restart_seeds.is_empty());
+    assert!(b.reduced_chi2 > tumble::inversion::RESTART_REDUCED_CHI2);
+    let inv = invert(
+        &data,
+        &[wrong],
+        &InversionOptions {
+            restart_above_reduced_chi2: Some(tumble::inversion::RESTART_REDUCED_CHI2),
+            ..opts
+        },
+        &NoProgress,
+    )
+    .unwrap();
+    let b = &inv.solutions[0];
+    eprintln!(
+        "with it: {:?} chi2r {} from {} restart seeds",
+        b.params,
+        b.reduced_chi2,
+        inv.restart_seeds.len()
+    );
+    assert!(!inv.restart_seeds.is_empty());
+    assert!(b.seed_index >= 1, "the minimum comes from a restart seed");
+    let nu = (data.len() - b.n_parameters) as f64;
+    assert!(
+        (b.reduced_chi2 - 1.0).abs() < 5.0 * (2.0 / nu).sqrt(),
+        "{}",
+        b.reduced_chi2
+    );
+    assert_eq!(b.params.model, p.model);
+    let at_truth = data.chi2(&ModelParams {
+        t0_days: p.t0_days + fd.t_ref_days(),
+        ..p
+    });
+    assert!(
+        b.chi2 <= at_truth + 1.0,
+        "{} against {at_truth} at the truth",
+        b.chi2
+    );
+    let z = |x: f64, y: f64, s: Option<f64>| (x - y).abs() / s.unwrap();
+    let z_phi = z(b.params.p_phi_l_days, p.p_phi_l_days, b.sigma_p_phi_l_days);
+    let z_psi = z(b.params.p_psi_days, p.p_psi_days, b.sigma_p_psi_days);
+    eprintln!("z {z_phi:.2} {z_psi:.2}");
+    assert!(z_phi < 5.0 && z_psi < 5.0, "z {z_phi} {z_psi}");
+}

@@ -453,15 +453,17 @@ fn fast_large_bench_data_finds_the_same_peaks() {
         tumble::spectra::window_sidelobes(&wgrid, &wpow).unwrap()
     );
     let peaks = find_peaks(&grid, &ls.power, window, &PeakOptions::for_span(span)).unwrap();
-    // The main lobe's first sidelobe (~1.43/T) of the strongest term is flagged, not a new term.
+    // The main lobe's first sidelobe (~1.43/T) of the strongest term is flagged, not a new term,
+    // and as leakage (the sinc^2 lobe of the span, first at 1.4303/T), not as a window alias.
     let side = peaks.iter().find(|p| {
         (p.freq_cpd - 11.696).abs() > 1.0 / span && (p.freq_cpd - 11.696).abs() < 2.0 / span
     });
+    eprintln!("first sidelobe of 11.696: {side:?}");
     if let Some(p) = side {
         assert!(
             matches!(
                 p.alias_of.map(|a| a.kind),
-                Some(AliasKind::WindowSidelobe { .. })
+                Some(AliasKind::Leakage { offset_cpd }) if (offset_cpd.abs() * span - 1.43).abs() < 0.15
             ),
             "{p:?}"
         );

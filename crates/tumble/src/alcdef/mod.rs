@@ -37,7 +37,9 @@
 //! a missing `DELIMITER` (`PIPE` assumed), missing required keywords (listed once per block),
 //! inconsistent metadata (`DIFFERMAGS=FALSE` with `STANDARD=NONE`, ...), more than 4 data fields,
 //! the other delimiter seen in data, JDs that look like MJDs (below 2400000.5), blocks with fewer
-//! than 2 data lines. At most [`MAX_WARNINGS_PER_KIND`] warnings of one kind are listed; the
+//! than 2 data lines, a last block without the `ENDDATA` that ends the file's other blocks (a file
+//! cut short at a line boundary; a file that uses no `ENDDATA` at all cannot be told from a
+//! whole one). At most [`MAX_WARNINGS_PER_KIND`] warnings of one kind are listed; the
 //! rest are counted in one whole-file warning (line 0), so a pathological file cannot produce
 //! millions of them.
 //!

@@ -176,10 +176,11 @@ enum Kind {
     OtherDelimiter,
     MjdLike,
     FewPoints,
+    Unterminated,
 }
 
 impl Kind {
-    const ALL: [Kind; 13] = [
+    const ALL: [Kind; 14] = [
         Kind::Bom,
         Kind::LongLine,
         Kind::NonAscii,
@@ -193,6 +194,7 @@ impl Kind {
         Kind::OtherDelimiter,
         Kind::MjdLike,
         Kind::FewPoints,
+        Kind::Unterminated,
     ];
 
     fn describe(self) -> &'static str {
@@ -210,6 +212,7 @@ impl Kind {
             Kind::OtherDelimiter => "the other delimiter in data lines",
             Kind::MjdLike => "JDs that look like MJDs",
             Kind::FewPoints => "blocks with fewer than 2 data lines",
+            Kind::Unterminated => "a last block without ENDDATA",
         }
     }
 }
@@ -293,6 +296,9 @@ struct Parser {
     phase: Phase,
     blocks: Vec<AlcdefBlock>,
     sink: Sink,
+    /// Blocks closed by `ENDDATA` (many exports write none, so only a file that uses it can
+    /// be seen to be cut short).
+    ended_by_enddata: usize,
 }
 
 const MARKERS: [&[u8]; 3] = [b"STARTMETADATA", b"ENDMETADATA", b"ENDDATA"];
@@ -404,6 +410,7 @@ impl Parser {
         match std::mem::take(&mut self.phase) {
             Phase::Data(b) => {
                 self.close(b);
+                self.ended_by_enddata += 1;
                 self.phase = Phase::After(line);
                 Ok(())
             }
@@ -563,7 +570,22 @@ impl Parser {
                     ),
                 ));
             }
-            Phase::Data(b) => self.close(b),
+            Phase::Data(b) => {
+                // A file cut at a line boundary looks like this; one whose other blocks end with
+                // ENDDATA is then likely cut.
+                let (start, n, ended) = (b.start_line, b.points.len(), self.ended_by_enddata);
+                if ended > 0 {
+                    self.sink.warn(Kind::Unterminated, n_lines, || {
+                        format!(
+                            "the file ends inside the data of the block starting at line {start} \
+                             ({n} points) without the ENDDATA that ends its other {ended} \
+                             block{}: the file may be cut short; its points are kept",
+                            if ended == 1 { "" } else { "s" }
+                        )
+                    });
+                }
+                self.close(b);
+            }
             Phase::Start | Phase::After(_) => {}
         }
         if self.blocks.is_empty() {

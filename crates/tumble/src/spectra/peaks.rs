@@ -22,7 +22,10 @@
 //!    it lies within `alias_tolerance_cpd` of `f_p + n` for `n = -2, -1, 1, 2` c/d (daily aliases,
 //!    checked first), or of `f_p +- o` for a sidelobe offset `o` of the spectral window (see
 //!    [`window_sidelobes`]) when its power is at most [`SIDELOBE_POWER_FACTOR`] times the leakage
-//!    `|W(o)|^2 / |W(0)|^2` of the parent's power. The strongest matching parent is reported. Aliases are flagged, not
+//!    `|W(o)|^2 / |W(0)|^2` of the parent's power; a sidelobe within
+//!    [`LEAKAGE_MAX_RESOLUTIONS`] resolution elements is the main lobe's own (leakage, not an
+//!    alias of the sampling) and is reported as [`AliasKind::Leakage`]. The strongest matching
+//!    parent is reported. Aliases are flagged, not
 //!    removed: a true weaker term can coincide with an alias, and the user decides.
 //! 6. Peaks are returned by decreasing power, at most `max_peaks` of them.
 //!
@@ -89,9 +92,20 @@ impl PeakOptions {
 pub enum AliasKind {
     /// At `parent + cycles_per_day` (+-1, +-2).
     Daily { cycles_per_day: i32 },
-    /// At `parent + offset_cpd`, a strong sidelobe of the spectral window.
+    /// At `parent + offset_cpd`, a strong sidelobe of the spectral window away from its main
+    /// lobe: an alias made by the sampling pattern.
     WindowSidelobe { offset_cpd: f64 },
+    /// At `parent + offset_cpd` with `|offset_cpd|` within [`LEAKAGE_MAX_RESOLUTIONS`]
+    /// resolution elements: a sidelobe of the main lobe itself (the sinc^2 lobes of a finite
+    /// span, at ~1.43/T and ~2.46/T), leakage of the parent rather than an alias.
+    Leakage { offset_cpd: f64 },
 }
+
+/// Window sidelobes within this many resolution elements `1/T` of the main lobe are its own
+/// sidelobes ([`AliasKind::Leakage`]): the sinc^2 lobes of a span T lie at 1.43, 2.46, 3.47/T
+/// with relative powers 0.047, 0.016, 0.008, so the last one used ([`SIDELOBE_MIN_REL_POWER`])
+/// is within 3.5/T.
+pub const LEAKAGE_MAX_RESOLUTIONS: f64 = 4.0;
 
 /// The stronger peak a peak is an alias of.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -325,7 +339,7 @@ pub fn find_peaks_with_noise(
         if snr < opts.min_snr {
             continue;
         }
-        let alias_of = flag_alias(f, p, &peaks, &sidelobes, tol);
+        let alias_of = flag_alias(f, p, &peaks, &sidelobes, tol, opts.resolution_cpd);
         peaks.push(Peak {
             freq_cpd: f,
             power: p,
@@ -346,6 +360,7 @@ fn flag_alias(
     stronger: &[Peak],
     sidelobes: &[(f64, f64)],
     tol: f64,
+    resolution_cpd: f64,
 ) -> Option<Alias> {
     for parent in stronger.iter().filter(|p| p.alias_of.is_none()) {
         let d = f - parent.freq_cpd;
@@ -363,9 +378,14 @@ fn flag_alias(
             }
             for offset in [o, -o] {
                 if (d - offset).abs() <= tol {
+                    let kind = if offset.abs() <= LEAKAGE_MAX_RESOLUTIONS * resolution_cpd {
+                        AliasKind::Leakage { offset_cpd: offset }
+                    } else {
+                        AliasKind::WindowSidelobe { offset_cpd: offset }
+                    };
                     return Some(Alias {
                         parent_freq_cpd: parent.freq_cpd,
-                        kind: AliasKind::WindowSidelobe { offset_cpd: offset },
+                        kind,
                     });
                 }
             }
