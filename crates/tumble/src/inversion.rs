@@ -1723,12 +1723,6 @@ pub fn invert(
     // A poor best fit: the search restarts, deeper, from the best tumblers' periods and every
     // pair whose allowed lines are the same.
     let mut restart_seeds = Vec::new();
-    let span_days = data
-        .t_days()
-        .iter()
-        .copied()
-        .fold(f64::NEG_INFINITY, f64::max)
-        - data.t_days().iter().copied().fold(f64::INFINITY, f64::min);
     if let Some(limit) = opts.restart_above_reduced_chi2
         && sols.first().is_some_and(|s| s.reduced_chi2 > limit)
     {
@@ -1749,7 +1743,7 @@ pub fn invert(
                 continue;
             };
             let (f_phi, f_psi) = (1.0 / s.params.p_phi_l_days, 1.0 / s.params.p_psi_days);
-            for (m, fp, fs) in same_line_pairs(mode, f_phi, f_psi, span_days) {
+            for (m, fp, fs) in same_line_pairs(mode, f_phi, f_psi, data.span_days) {
                 let dup = restart_seeds.iter().any(|q: &Seed| {
                     q.model == RotationModel::Tumbler(m)
                         && (q.p_phi_l_days * fp - 1.0).abs() < 1e-9
