@@ -37,6 +37,7 @@ mod plot;
 mod progress_bar;
 mod recovery_cmd;
 mod reproduce_cmd;
+mod reproduce_report;
 mod scenario;
 mod simulate_cmd;
 mod spectrum_cmd;

@@ -308,21 +308,13 @@ fn print_state(state: &SpinState) {
     );
 }
 
-/// The paper's Table 1: (mode, semi-axes km, P_phi_L, P_psi_L days), with the cases that share them.
-const TABLE1: [(Mode, [f64; 3], f64, f64, &str); 4] = [
-    (Mode::Lam, [6.0, 5.0, 3.0], 0.171, 0.493, "LAM cases 1, 2"),
-    (Mode::Lam, [6.0, 3.5, 3.0], 0.317, 0.377, "LAM cases 3, 4"),
-    (Mode::Sam, [6.0, 5.0, 3.0], 0.317, 0.692, "SAM cases 1, 2"),
-    (Mode::Sam, [6.0, 3.5, 3.0], 0.171, 0.613, "SAM cases 3, 4"),
-];
-
 pub fn run_table1(json_out: bool) -> Result<()> {
     let mut rows = Vec::new();
-    for (mode, axes, p_phi_l, p_psi_l, cases) in TABLE1 {
-        let body = Body::from_semi_axes_km(axes)?;
-        let state = SpinState::from_periods_l(&body, mode, p_phi_l, p_psi_l)
-            .with_context(|| format!("{cases}: solving the state"))?;
-        rows.push((cases, axes, state));
+    for t in tumble::paper::table1_states() {
+        let body = Body::from_semi_axes_km(t.semi_axes_km)?;
+        let state = SpinState::from_periods_l(&body, t.mode, t.p_phi_l_days, t.p_psi_days)
+            .with_context(|| format!("{}: solving the state", t.cases))?;
+        rows.push((t.cases, t.semi_axes_km, state));
     }
     if json_out {
         let list: Vec<Value> = rows

@@ -30,6 +30,7 @@ pub mod inversion;
 pub mod lattice;
 pub mod ls_ellipsoid;
 pub mod observing;
+pub mod paper;
 pub mod progress;
 pub mod recovery;
 pub mod rendering;
