@@ -2,15 +2,16 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, anyhow};
 use clap::Args;
 use tumble::rendering::{Scene, render};
+use tumble::scenario::Scenario;
 
 use crate::csvio::{csv_text, write_atomic};
 use crate::output::{Staging, check_out};
 use crate::plot::{self, Panel, Series};
 use crate::progress_bar::Bar;
-use crate::scenario::Scenario;
+use crate::scenario::DiskFiles;
 
 #[derive(Args)]
 pub struct SimulateArgs {
@@ -25,15 +26,17 @@ pub fn run_simulate(args: &SimulateArgs) -> Result<()> {
     check_out(&args.out)?;
     let text = std::fs::read_to_string(&args.scenario)
         .with_context(|| format!("cannot read {}", args.scenario.display()))?;
-    let scenario = Scenario::parse(&text, &args.scenario)?;
+    // Both messages start with the scenario's file (the parser's names the line).
+    let name = args.scenario.display();
+    let scenario = Scenario::parse(&text).map_err(|e| anyhow!("{name}: {e}"))?;
     let base = args
         .scenario
         .parent()
         .map(PathBuf::from)
         .unwrap_or_default();
     let resolved = scenario
-        .resolve(&base)
-        .with_context(|| format!("{}", args.scenario.display()))?;
+        .resolve(&base, &DiskFiles)
+        .map_err(|e| anyhow!("{name}: {e}"))?;
     let scene = Scene {
         mesh: &resolved.mesh,
         state: &resolved.state,

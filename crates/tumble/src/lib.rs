@@ -35,6 +35,8 @@ pub mod progress;
 pub mod recovery;
 pub mod rendering;
 pub mod scattering;
+#[cfg(feature = "scenario")]
+pub mod scenario;
 pub mod shapes;
 pub mod signatures;
 pub mod spectra;

@@ -101,9 +101,9 @@ impl Case {
 
     /// The spin state solved from the case's L-convention periods.
     pub fn state(&self) -> Result<SpinState, PaperError> {
-        let wrap = |source| PaperError::State {
+        let wrap = |error| PaperError::State {
             case: self.id,
-            source,
+            error,
         };
         let body = Body::from_semi_axes_km(self.semi_axes_km).map_err(wrap)?;
         SpinState::from_periods_l(&body, self.mode, self.p_phi_l_days, self.p_psi_days)
@@ -276,50 +276,51 @@ pub const DAYS_MAX: f64 = 1000.0;
 /// Relative tolerance of the fast (NUFFT) sums of the dirty and clean spectra.
 const SUM_REL_TOL: f64 = 1e-9;
 
-/// Why the study could not run.
+/// Why the study could not run. Each message is whole (the inner error is in it, not a
+/// `source`), as the CLI prints the chain.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PaperError {
     #[error("days must be between {min} and {max}, got {days}")]
     DaysOutOfRange { days: f64, min: f64, max: f64 },
-    #[error("{case}: state: {source}")]
+    #[error("{case}: state: {error}")]
     State {
         case: &'static str,
-        source: DynamicsError,
+        error: DynamicsError,
     },
-    #[error("{case}: {source}")]
+    #[error("{case}: {error}")]
     Shape {
         case: &'static str,
-        source: ShapeError,
+        error: ShapeError,
     },
-    #[error("{case}: {source}")]
+    #[error("{case}: {error}")]
     Geometry {
         case: &'static str,
-        source: GeometryError,
+        error: GeometryError,
     },
-    #[error("{case}: {source}")]
+    #[error("{case}: {error}")]
     Render {
         case: &'static str,
-        source: RenderError,
+        error: RenderError,
     },
-    #[error("{case}: {source}")]
+    #[error("{case}: {error}")]
     TimeSeries {
         case: &'static str,
-        source: TimeSeriesError,
+        error: TimeSeriesError,
     },
-    #[error("{case}: {source}")]
+    #[error("{case}: {error}")]
     Spectra {
         case: &'static str,
-        source: SpectraError,
+        error: SpectraError,
     },
-    #[error("{case}: {source}")]
+    #[error("{case}: {error}")]
     Signatures {
         case: &'static str,
-        source: SignatureError,
+        error: SignatureError,
     },
-    #[error("{case}: {source}")]
+    #[error("{case}: {error}")]
     Observing {
         case: &'static str,
-        source: ObservingError,
+        error: ObservingError,
     },
 }
 
@@ -580,17 +581,17 @@ fn run_case(k: usize, days: f64, seed: u64) -> Result<CaseResult, PaperError> {
     let id = c.id;
     let state = c.state()?;
     let mesh = Mesh::ellipsoid(c.semi_axes_km, RESOLUTION)
-        .map_err(|source| PaperError::Shape { case: id, source })?;
+        .map_err(|error| PaperError::Shape { case: id, error })?;
     let g = c.geometry();
     let geometry = Geometry::from_angles(
         g.aspect_deg.to_radians(),
         PHASE_DEG.to_radians(),
         g.sun_position_angle_deg.to_radians(),
     )
-    .map_err(|source| PaperError::Geometry { case: id, source })?;
-    let sp = |source| PaperError::Spectra { case: id, source };
-    let ts = |source| PaperError::TimeSeries { case: id, source };
-    let sig = |source| PaperError::Signatures { case: id, source };
+    .map_err(|error| PaperError::Geometry { case: id, error })?;
+    let sp = |error| PaperError::Spectra { case: id, error };
+    let ts = |error| PaperError::TimeSeries { case: id, error };
+    let sig = |error| PaperError::Signatures { case: id, error };
 
     let times = even_times(0.0, days - CADENCE_DAYS, CADENCE_DAYS);
     let hapke = ScatteringLaw::Hapke(HapkeParams::c_type());
@@ -603,7 +604,7 @@ fn run_case(k: usize, days: f64, seed: u64) -> Result<CaseResult, PaperError> {
             law,
         };
         render(&scene, &times, RenderPath::Fast, &NoProgress)
-            .map_err(|source| PaperError::Render { case: id, source })
+            .map_err(|error| PaperError::Render { case: id, error })
     };
     let lc = lightcurve(&hapke)?;
     let lc_l = lightcurve(&lambert)?;
@@ -639,7 +640,7 @@ fn run_case(k: usize, days: f64, seed: u64) -> Result<CaseResult, PaperError> {
     // Simulated observations and their spectra.
     let observed = ObservingRun::paper_section3(seed + k as u64)
         .apply(&ideal)
-        .map_err(|source| PaperError::Observing { case: id, source })?;
+        .map_err(|error| PaperError::Observing { case: id, error })?;
     let method = SumMethod::Fast {
         rel_tol: SUM_REL_TOL,
     };
