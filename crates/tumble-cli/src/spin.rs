@@ -2,7 +2,8 @@
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use serde_json::{Value, json};
+use serde::Serialize;
+use serde_json::Value;
 use tumble::dynamics::{Body, Mode, PeriodSolutions, SpinState, solve_periods_l, solve_periods_s};
 
 #[derive(Args)]
@@ -158,31 +159,99 @@ fn state_from(args: &SpinArgs, body: &Body) -> Result<(SpinState, Option<PeriodS
     Ok((state, None))
 }
 
-fn state_json(state: &SpinState) -> Value {
+/// Principal moments per unit mass, km^2.
+#[derive(Serialize)]
+struct Inertia {
+    i: f64,
+    l: f64,
+    s: f64,
+}
+
+/// Component periods in both conventions, days.
+#[derive(Serialize)]
+struct PeriodsJson {
+    phi_l: f64,
+    phi_s: f64,
+    psi_l: f64,
+    psi_s: f64,
+    theta_l: f64,
+    theta_s: f64,
+}
+
+#[derive(Serialize)]
+struct PrincipalAxisJson {
+    axis: &'static str,
+    period_days: f64,
+}
+
+/// The other mode with the same periods, or why there is none.
+#[derive(Serialize)]
+#[serde(untagged)]
+enum OtherMode {
+    State(Box<StateJson>),
+    Error { error: String },
+}
+
+/// A state as JSON. The fields are in alphabetical order (the order of the `json!` maps this
+/// replaced, whose output must not change); the last four are only in some outputs.
+#[derive(Serialize)]
+struct StateJson {
+    /// A map, so its keys come out sorted as before.
+    bounds_at_this_momentum: Value,
+    branch_sign: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    cases: Option<String>,
+    energy: f64,
+    inertia: Inertia,
+    k2: f64,
+    k2_complement: f64,
+    m2e: f64,
+    mode: String,
+    momentum: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    other_mode: Option<OtherMode>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    other_mode_admissible: Option<bool>,
+    periods_days: PeriodsJson,
+    /// `Some(None)` is written as null.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    principal_axis: Option<Option<PrincipalAxisJson>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    semi_axes_km: Option<[f64; 3]>,
+    taudot_per_day: f64,
+    time_offset_days: f64,
+    x: f64,
+}
+
+fn state_json(state: &SpinState) -> Result<StateJson> {
     let [l, i, s] = state.body().moments_km2();
     let p = state.periods();
-    let b = state.bounds();
-    json!({
-        "mode": state.mode().to_string(),
-        "inertia": {"l": l, "i": i, "s": s},
-        "m2e": state.m2e_km2(),
-        "k2": state.k2(),
-        "k2_complement": state.k2_complement(),
-        "x": state.x(),
-        "energy": state.energy_km2_per_day2(),
-        "momentum": state.momentum_km2_per_day(),
-        "taudot_per_day": state.taudot_per_day(),
-        "branch_sign": state.branch_sign(),
-        "time_offset_days": state.time_offset_days(),
-        "periods_days": {
-            "psi_l": p.psi_days,
-            "psi_s": p.psi_days,
-            "theta_l": p.theta_l_days,
-            "theta_s": p.theta_s_days,
-            "phi_l": p.phi_l_days,
-            "phi_s": p.phi_s_days,
+    Ok(StateJson {
+        bounds_at_this_momentum: serde_json::to_value(state.bounds())?,
+        branch_sign: state.branch_sign(),
+        cases: None,
+        energy: state.energy_km2_per_day2(),
+        inertia: Inertia { i, l, s },
+        k2: state.k2(),
+        k2_complement: state.k2_complement(),
+        m2e: state.m2e_km2(),
+        mode: state.mode().to_string(),
+        momentum: state.momentum_km2_per_day(),
+        other_mode: None,
+        other_mode_admissible: None,
+        periods_days: PeriodsJson {
+            phi_l: p.phi_l_days,
+            phi_s: p.phi_s_days,
+            psi_l: p.psi_days,
+            psi_s: p.psi_days,
+            theta_l: p.theta_l_days,
+            theta_s: p.theta_s_days,
         },
-        "bounds_at_this_momentum": b,
+        principal_axis: None,
+        semi_axes_km: None,
+        taudot_per_day: state.taudot_per_day(),
+        time_offset_days: state.time_offset_days(),
+        x: state.x(),
     })
 }
 
@@ -218,18 +287,18 @@ pub fn run_spin(args: &SpinArgs) -> Result<()> {
     });
     let other = Some(sols.get(state.mode().other()));
     if args.json {
-        let mut v = state_json(&state);
-        v["principal_axis"] = match pa {
-            Some((axis, period_days)) => json!({"axis": axis, "period_days": period_days}),
-            None => Value::Null,
-        };
+        let mut v = state_json(&state)?;
+        v.principal_axis =
+            Some(pa.map(|(axis, period_days)| PrincipalAxisJson { axis, period_days }));
         if let (Some(other), None) = (other, pa) {
-            v["other_mode_admissible"] = json!(other.is_ok());
+            v.other_mode_admissible = Some(other.is_ok());
             if args.both {
-                v["other_mode"] = match other {
-                    Ok(o) => state_json(o),
-                    Err(e) => json!({"error": e.to_string()}),
-                };
+                v.other_mode = Some(match other {
+                    Ok(o) => OtherMode::State(Box::new(state_json(o)?)),
+                    Err(e) => OtherMode::Error {
+                        error: e.to_string(),
+                    },
+                });
             }
         }
         outln!("{}", serde_json::to_string_pretty(&v)?);
@@ -317,15 +386,15 @@ pub fn run_table1(json_out: bool) -> Result<()> {
         rows.push((t.cases, t.semi_axes_km, state));
     }
     if json_out {
-        let list: Vec<Value> = rows
+        let list = rows
             .iter()
             .map(|(cases, axes, st)| {
-                let mut v = state_json(st);
-                v["cases"] = json!(cases);
-                v["semi_axes_km"] = json!(axes);
-                v
+                let mut v = state_json(st)?;
+                v.cases = Some(cases.clone());
+                v.semi_axes_km = Some(*axes);
+                Ok(v)
             })
-            .collect();
+            .collect::<Result<Vec<_>>>()?;
         outln!("{}", serde_json::to_string_pretty(&list)?);
         return Ok(());
     }
