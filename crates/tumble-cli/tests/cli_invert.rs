@@ -307,10 +307,7 @@ step_minutes = 12.0
         [b.cos() * l.cos(), b.cos() * l.sin(), b.sin()]
     };
     let (p, q) = (v(g("lambda_deg"), g("beta_deg")), v(40.0, 25.0));
-    let sep = (p[0] * q[0] + p[1] * q[1] + p[2] * q[2])
-        .clamp(-1.0, 1.0)
-        .acos()
-        .to_degrees();
+    let sep = tumble::vec3::dot(p, q).clamp(-1.0, 1.0).acos().to_degrees();
     assert!(sep <= 5.0, "pole {sep} deg from the truth");
 
     assert_scenario_rerenders_the_model(dir.path(), &out);

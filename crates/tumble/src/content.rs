@@ -38,6 +38,7 @@ use num_complex::Complex64;
 use rustfft::FftPlanner;
 
 use crate::dynamics::{Convention, SpinState};
+use crate::vec3::mat_t_vec;
 
 /// Options of [`torus_content`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -125,10 +126,6 @@ fn rz_t_apply(angle_rad: f64, v: [f64; 3]) -> [f64; 3] {
     // Rz(-angle) v.
     let (s, c) = angle_rad.sin_cos();
     [c * v[0] + s * v[1], -s * v[0] + c * v[1], v[2]]
-}
-
-fn mat_t_vec(r: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
-    [0, 1, 2].map(|j| r[0][j] * v[0] + r[1][j] * v[1] + r[2][j] * v[2])
 }
 
 /// The lines of the lightcurve of `state` seen from the fixed inertial unit vectors `observer` and

@@ -15,6 +15,8 @@
 
 use std::f64::consts::PI;
 
+use crate::vec3::{self, cross, dot, norm};
+
 /// How far before a table's first epoch an emission time may fall (light time up to ~170 AU).
 pub const LIGHT_TIME_MARGIN_DAYS: f64 = 1.0;
 
@@ -60,10 +62,6 @@ pub enum GeometryError {
     },
 }
 
-fn norm(v: [f64; 3]) -> f64 {
-    (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
-}
-
 fn unit(name: &'static str, v: [f64; 3]) -> Result<[f64; 3], GeometryError> {
     let n = norm(v);
     if !(n.is_finite() && n > 0.0) {
@@ -74,19 +72,7 @@ fn unit(name: &'static str, v: [f64; 3]) -> Result<[f64; 3], GeometryError> {
             z: v[2],
         });
     }
-    Ok([v[0] / n, v[1] / n, v[2] / n])
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+    Ok(vec3::div(v, n))
 }
 
 /// The geometry at one time.

@@ -79,6 +79,7 @@ use crate::progress::Progress;
 use crate::rendering::flux_at_attitude;
 use crate::scattering::ScatteringLaw;
 use crate::shapes::Mesh;
+use crate::vec3::{cross, dot, mat_t_vec, norm, unit};
 
 /// Errors of the inversion.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -237,14 +238,14 @@ impl ModelParams {
 /// zero phase, where there is no scattering plane.
 fn scattering_frame(observer: [f64; 3], sun: [f64; 3]) -> Option<[[f64; 3]; 3]> {
     let o = observer;
-    let so = dot3(sun, o);
+    let so = dot(sun, o);
     let ex = [0, 1, 2].map(|k| sun[k] - so * o[k]);
-    let len = dot3(ex, ex).sqrt();
+    let len = norm(ex);
     if len < 1e-9 {
         return None;
     }
     let ex = ex.map(|v| v / len);
-    Some([ex, cross3(o, ex), o])
+    Some([ex, cross(o, ex), o])
 }
 
 /// The poles a fixed geometry cannot tell apart, in the scattering frame
@@ -259,7 +260,7 @@ pub fn equivalent_poles(pole: [f64; 3], phase_deg: f64) -> [[f64; 3]; 4] {
     let h = 0.5 * phase_deg.to_radians();
     // The bisector of the observer (z) and the Sun (in the x-z plane at the phase angle).
     let bis = [h.sin(), 0.0, h.cos()];
-    let d = pole[0] * bis[0] + pole[1] * bis[1] + pole[2] * bis[2];
+    let d = dot(pole, bis);
     let swapped = [0, 1, 2].map(|k| 2.0 * d * bis[k] - pole[k]);
     let mirror = |v: [f64; 3]| [-v[0], v[1], -v[2]];
     [pole, mirror(pole), swapped, mirror(swapped)]
@@ -284,12 +285,7 @@ pub fn pole_separation_deg(a: &ModelParams, b: &ModelParams) -> Option<(f64, f64
     }
     let p = a.pole_in_scattering_frame()?;
     let q = b.pole_in_scattering_frame()?;
-    let ang = |u: [f64; 3], v: [f64; 3]| {
-        (u[0] * v[0] + u[1] * v[1] + u[2] * v[2])
-            .clamp(-1.0, 1.0)
-            .acos()
-            .to_degrees()
-    };
+    let ang = |u: [f64; 3], v: [f64; 3]| dot(u, v).clamp(-1.0, 1.0).acos().to_degrees();
     let nearest = equivalent_poles(q, b.phase_deg)
         .iter()
         .map(|&e| ang(p, e))
@@ -329,22 +325,6 @@ fn model_mag_in(
             }
         })
         .collect()
-}
-
-fn dot3(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross3(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn mat_t_vec(r: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
-    [0, 1, 2].map(|j| r[0][j] * v[0] + r[1][j] * v[1] + r[2][j] * v[2])
 }
 
 /// The photometry the inversion fits: times from the reference time, magnitudes, weights and the
@@ -490,10 +470,10 @@ impl InversionData {
             } else {
                 [1.0, 0.0, 0.0]
             };
-            let d = dot3(t, o);
+            let d = dot(t, o);
             let v = [0, 1, 2].map(|k| t[k] - d * o[k]);
-            let ex = v.map(|c| c / dot3(v, v).sqrt());
-            [ex, cross3(o, ex), o]
+            let ex = unit(v);
+            [ex, cross(o, ex), o]
         });
         pts.phase_ref_deg = r.phase_rad.to_degrees();
         if pts.phase_deg.iter().any(|&a| a > PHASE_MAX_DEG) {
@@ -606,7 +586,7 @@ impl InversionData {
                 let law = self
                     .facets
                     .as_ref()
-                    .map(|f| f.law.at_phase(dot3(observer, sun).clamp(-1.0, 1.0).acos()));
+                    .map(|f| f.law.at_phase(dot(observer, sun).clamp(-1.0, 1.0).acos()));
                 self.t_days
                     .iter()
                     .map(|&t| mag(brightness(sun, observer, t, law.as_ref())))
@@ -617,7 +597,7 @@ impl InversionData {
                     return None;
                 }
                 let rot = ecliptic_to_inertial(p.lambda_deg.to_radians(), p.beta_deg.to_radians());
-                let turn = |v: [f64; 3]| [dot3(rot[0], v), dot3(rot[1], v), dot3(rot[2], v)];
+                let turn = |v: [f64; 3]| [dot(rot[0], v), dot(rot[1], v), dot(rot[2], v)];
                 (0..self.len())
                     .map(|k| {
                         let law = self
@@ -1598,7 +1578,7 @@ fn search_pass(
     let near = |a: &ModelParams, b: &ModelParams| {
         let rel = |x: f64, y: f64| (x / y - 1.0).abs() < 1e-3 || (x.is_nan() && y.is_nan());
         let same_pole = match (pole_vector(a), pole_vector(b)) {
-            (Some(u), Some(v)) => dot3(u, v) >= 10f64.to_radians().cos(),
+            (Some(u), Some(v)) => dot(u, v) >= 10f64.to_radians().cos(),
             _ => false,
         };
         rel(a.p_phi_l_days, b.p_phi_l_days)
@@ -1969,7 +1949,7 @@ impl EphemerisPoints {
 
     fn ecliptic_to_scattering(&self, v: [f64; 3]) -> [f64; 3] {
         let [ex, ey, ez] = self.axes_ref;
-        [dot3(v, ex), dot3(v, ey), dot3(v, ez)]
+        [dot(v, ex), dot(v, ey), dot(v, ez)]
     }
 }
 
@@ -1999,7 +1979,7 @@ impl InversionData {
         }
         let p = ecliptic_vector(a.lambda_deg, a.beta_deg);
         let q = ecliptic_vector(b.lambda_deg, b.beta_deg);
-        let ang = |u: [f64; 3], v: [f64; 3]| dot3(u, v).clamp(-1.0, 1.0).acos().to_degrees();
+        let ang = |u: [f64; 3], v: [f64; 3]| dot(u, v).clamp(-1.0, 1.0).acos().to_degrees();
         let nearest = equivalent_poles(e.ecliptic_to_scattering(q), e.phase_ref_deg)
             .iter()
             .map(|&v| ang(p, e.scattering_to_ecliptic(v)))
@@ -2155,7 +2135,7 @@ fn same_minimum(a: &Solution, b: &Solution) -> bool {
     if a.params.lambda_deg.is_finite() && b.params.lambda_deg.is_finite() {
         let u = ecliptic_vector(a.params.lambda_deg, a.params.beta_deg);
         let v = ecliptic_vector(b.params.lambda_deg, b.params.beta_deg);
-        return dot3(u, v).clamp(-1.0, 1.0).acos().to_degrees() <= 5.0;
+        return dot(u, v).clamp(-1.0, 1.0).acos().to_degrees() <= 5.0;
     }
     pole_separation_deg(&a.params, &b.params).is_some_and(|(d, m)| d.min(m) <= 5.0)
 }

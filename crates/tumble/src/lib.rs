@@ -39,3 +39,4 @@ pub mod signatures;
 pub mod spectra;
 pub mod timeseries;
 pub mod tolerances;
+pub mod vec3;

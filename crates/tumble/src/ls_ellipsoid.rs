@@ -132,6 +132,7 @@ use crate::geometry::Geometry;
 use crate::rendering::{self, Lightcurve, RenderError};
 use crate::scattering::ScatteringLaw;
 use crate::shapes::check_semi_axes;
+use crate::vec3::{dot, norm};
 
 /// Below this `x = |u0 + u|/(T0 + T)`, `H(x)` and `H'(x)/x` are summed from their series.
 /// The direct `h(x) = x - (1 - x^2) atanh x` loses the factor `x/h(x)`, 5.7 at `x = 1/2`
@@ -221,14 +222,6 @@ fn lune_with_slope(x: f64, one_minus_x2: f64) -> (f64, Option<f64>) {
     } else {
         (reduced_lune(x, one_minus_x2), None)
     }
-}
-
-fn dot(p: [f64; 3], q: [f64; 3]) -> f64 {
-    p[0] * q[0] + p[1] * q[1] + p[2] * q[2]
-}
-
-fn norm(v: [f64; 3]) -> f64 {
-    dot(v, v).sqrt()
 }
 
 /// The shared terms of the closed form, named as in the module doc.

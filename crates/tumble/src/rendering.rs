@@ -40,6 +40,7 @@ use crate::geometry::{Geometry, GeometryError};
 use crate::progress::Progress;
 use crate::scattering::{ScatteringError, ScatteringLaw};
 use crate::shapes::{Mesh, ShapeError};
+use crate::vec3::{dot, mat_t_vec};
 
 /// Errors of rendering.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -343,10 +344,6 @@ macro_rules! simd_dispatch {
 simd_dispatch!(table_kernel => table_sum(fa: &FacetArrays, table: &ReflectanceTable, s: [f64; 3], o: [f64; 3]) -> f64);
 simd_dispatch!(kernel_sum => lane_sum(fa: &FacetArrays, s: &[[f64; 3]; TIME_BLOCK], o: &[[f64; 3]; TIME_BLOCK], ls: bool) -> [f64; TIME_BLOCK]);
 
-fn mat_t_vec(r: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
-    [0, 1, 2].map(|j| r[0][j] * v[0] + r[1][j] * v[1] + r[2][j] * v[2])
-}
-
 /// Flux of `mesh` at one attitude, given the body-frame unit vectors to the Sun and the observer:
 /// every facet through `law` (the exact path of [`render`], without distances). For callers that
 /// sample attitudes rather than times, e.g. [`crate::content::torus_content`].
@@ -359,8 +356,8 @@ pub fn flux_at_attitude(
     let (s, o) = (sun_body, observer_body);
     let mut sum = 0.0;
     for (n, a) in mesh.normals().iter().zip(mesh.areas_km2()) {
-        let mu0 = n[0] * s[0] + n[1] * s[1] + n[2] * s[2];
-        let mu = n[0] * o[0] + n[1] * o[1] + n[2] * o[2];
+        let mu0 = dot(*n, s);
+        let mu = dot(*n, o);
         if mu0 > 0.0 && mu > 0.0 {
             sum += a * mu * law.reflectance(mu0, mu);
         }

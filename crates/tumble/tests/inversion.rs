@@ -13,6 +13,7 @@ use tumble::progress::NoProgress;
 use tumble::rendering::{RenderPath, Scene, render};
 use tumble::scattering::ScatteringLaw;
 use tumble::shapes::Mesh;
+use tumble::vec3::dot;
 
 fn truth_lam() -> ModelParams {
     ModelParams {
@@ -227,12 +228,7 @@ fn the_equivalent_poles_fit_as_well() {
         // The search also tries the other hemisphere of the seed, which may reach another
         // equivalent: the best is at one of the truth's equivalents, not at the truth.
         let at = best.params.pole_in_scattering_frame().unwrap();
-        let ang = |e: &[f64; 3]| {
-            (at[0] * e[0] + at[1] * e[1] + at[2] * e[2])
-                .clamp(-1.0, 1.0)
-                .acos()
-                .to_degrees()
-        };
+        let ang = |e: &[f64; 3]| dot(at, *e).clamp(-1.0, 1.0).acos().to_degrees();
         let sep = eq[1..].iter().map(ang).fold(f64::INFINITY, f64::min);
         let (direct, _) = pole_separation_deg(&best.params, &p).unwrap();
         eprintln!(

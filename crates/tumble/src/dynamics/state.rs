@@ -5,6 +5,7 @@ use std::f64::consts::TAU;
 use super::{Body, Convention, DynamicsError, Mode};
 use crate::elliptic::{Jacobi, ellipf_inc_mc};
 use crate::tolerances::{M2E_RANGE_SLACK, MC_SWITCH};
+use crate::vec3::unit_by_reciprocal;
 
 /// Distances of `M^2/2E` from the three moments (km^2), each computed without cancellation where
 /// the constructor allows it. `mid = |I_i - M^2/2E| > 0`.
@@ -775,7 +776,7 @@ impl SpinState {
         // phi_L = phi_S + atan2(B11, -B21) with B = Rx(theta_S) Rz(psi_S):
         // B11 = cos psi_S, B21 = cos theta_S sin psi_S.
         let (m_b, _) = self.momentum_body_at_tau(tau);
-        let n = normalize(m_b);
+        let n = unit_by_reciprocal(m_b);
         let (sin_psi, cos_psi) = self.psi_s_direction(tau, n);
         cos_psi.atan2(-n[2] * sin_psi)
     }
@@ -813,7 +814,7 @@ impl SpinState {
     pub fn attitude(&self, t_days: f64) -> Attitude {
         let tau = self.tau(t_days);
         let (m_b, _) = self.momentum_body_at_tau(tau);
-        let n = normalize(m_b);
+        let n = unit_by_reciprocal(m_b);
         match self.mode {
             // LAM: the S-convention is regular (theta_S stays away from 0): R = Rz(phi_S) B(n).
             Mode::Lam => {
@@ -851,7 +852,7 @@ impl SpinState {
     pub fn euler_angles(&self, t_days: f64, convention: Convention) -> EulerAngles {
         let tau = self.tau(t_days);
         let (m_b, _) = self.momentum_body_at_tau(tau);
-        let n = normalize(m_b);
+        let n = unit_by_reciprocal(m_b);
         match convention {
             Convention::S => {
                 let (sp, cp) = self.psi_s_direction(tau, n);
@@ -880,7 +881,7 @@ impl SpinState {
         let tau = self.tau(t_days);
         let (w, sn) = self.omega_at_tau(tau);
         let [i_l, i_i, i_s] = self.moments;
-        let n = normalize([i_l * w[0], i_i * w[1], i_s * w[2]]);
+        let n = unit_by_reciprocal([i_l * w[0], i_i * w[1], i_s * w[2]]);
         // (x, y, z) body axes of the convention and its psi direction.
         let (form, wx, wy, wz, cos_theta, (sp, cp)) = match convention {
             Convention::S => (
@@ -949,12 +950,6 @@ impl SpinState {
 #[inline]
 fn safe_ratio(num: f64, den: f64) -> f64 {
     if den > 0.0 { num / den } else { 0.0 }
-}
-
-#[inline]
-fn normalize(v: [f64; 3]) -> [f64; 3] {
-    let inv = 1.0 / (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    [v[0] * inv, v[1] * inv, v[2] * inv]
 }
 
 /// `B = Rx(theta) Rz(psi)` from its third row, the unit vector `n = (sin th sin psi, sin th cos psi,

@@ -4,7 +4,8 @@ use std::collections::HashMap;
 use std::f64::consts::PI;
 
 use super::error::ShapeError;
-use super::mesh::{Mesh, dot, norm, scale};
+use super::mesh::Mesh;
+use crate::vec3::{dot, norm, scale};
 
 /// Largest accepted [`Mesh::ellipsoid`] resolution: `8 n^2` = 8.4 million facets, about 0.6 GB of
 /// mesh; beyond it the discretisation error (~1e-7 relative in area) is far below anything a

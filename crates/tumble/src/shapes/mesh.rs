@@ -8,40 +8,7 @@ use rayon::prelude::*;
 use super::error::{ShapeError, Site};
 use super::{CONVEX_REL, DEGENERATE_AREA_REL, ZERO_VOLUME_REL};
 
-pub(crate) type V3 = [f64; 3];
-
-#[inline]
-pub(crate) fn sub(a: V3, b: V3) -> V3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-#[inline]
-pub(crate) fn add(a: V3, b: V3) -> V3 {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-#[inline]
-pub(crate) fn scale(a: V3, s: f64) -> V3 {
-    [a[0] * s, a[1] * s, a[2] * s]
-}
-#[inline]
-pub(crate) fn dot(a: V3, b: V3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-#[inline]
-pub(crate) fn cross(a: V3, b: V3) -> V3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-#[inline]
-pub(crate) fn norm(a: V3) -> f64 {
-    dot(a, a).sqrt()
-}
-#[inline]
-fn mat_vec(m: [[f64; 3]; 3], v: V3) -> V3 {
-    [dot(m[0], v), dot(m[1], v), dot(m[2], v)]
-}
+use crate::vec3::{V3, add, cross, dot, mat_vec, norm, scale, sub};
 
 /// A closed, consistently outward-oriented triangle mesh, lengths in km.
 ///
@@ -458,7 +425,7 @@ impl Mesh {
         let mp = self.mass_properties();
         let a = mp.principal_axes;
         let rotation = [0, 1, 2].map(|k| [a[0][k], a[1][k], a[2][k]]);
-        let translation = scale(mat_vec(rotation, mp.centre_of_mass_km), -1.0);
+        let translation = scale(mat_vec(&rotation, mp.centre_of_mass_km), -1.0);
         (
             self.transformed(rotation, translation),
             PrincipalFrame {
@@ -478,7 +445,7 @@ impl Mesh {
         let vertices: Vec<V3> = self
             .vertices_km
             .iter()
-            .map(|&v| add(mat_vec(rotation, v), translation_km))
+            .map(|&v| add(mat_vec(&rotation, v), translation_km))
             .collect();
         let det = dot(rotation[0], cross(rotation[1], rotation[2]));
         let facets = if det < 0.0 {
