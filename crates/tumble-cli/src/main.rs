@@ -31,6 +31,7 @@ mod csvio;
 mod html;
 mod identify_cmd;
 mod invert_cmd;
+mod invert_report;
 mod observe_cmd;
 mod output;
 mod plot;

@@ -81,6 +81,16 @@ use crate::scattering::ScatteringLaw;
 use crate::shapes::Mesh;
 use crate::vec3::{cross, dot, mat_t_vec, norm, unit};
 
+mod law_preset;
+mod report;
+mod seed_text;
+pub use law_preset::LawPreset;
+pub use report::{
+    EclipticPoleReport, HOURS_PER_DAY, InversionReport, PoleAnglesReport, ProfilePointReport,
+    ProfilesReport, SeedReport, SolutionReport,
+};
+pub use seed_text::{SeedTextError, parse_seed_hours, seeds_from_summary_json};
+
 /// Errors of the inversion.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum InversionError {
@@ -102,6 +112,12 @@ pub enum InversionError {
     NoSolution,
     #[error("geometry: {0}")]
     Geometry(String),
+    /// The data's time column cannot be placed on the ephemeris's JD scale ([`time_zero_jd`]).
+    #[error("the time column ({time_scale}) cannot be placed on the ephemeris: {reason}")]
+    TimeScale {
+        time_scale: String,
+        reason: &'static str,
+    },
     /// The best model is no better (by the BIC) than constant magnitudes: nothing to invert.
     #[error(
         "the data show no variation the model explains: chi^2 {chi2_best:.1} against {chi2_constant:.1} for constant magnitudes (BIC better by only {bic_gain:.1}, need {need})"
@@ -386,6 +402,27 @@ pub struct EphemerisInput {
     pub reduced_magnitudes: bool,
 }
 
+/// The JD of the zero of a time column in `time_scale` (`JD`, `MJD` or plain `days`), for
+/// [`EphemerisInput::reference_jd`]: 0 for JD, 2 400 000.5 for MJD, and `given` (which only
+/// plain days take, and need) for days. TDB is taken as the data's scale: the ~69 s of TT - UTC
+/// move the geometry by a negligible amount, and the rotation phase is fitted.
+pub fn time_zero_jd(time_scale: &str, given: Option<f64>) -> Result<f64, InversionError> {
+    let refuse = |reason| {
+        Err(InversionError::TimeScale {
+            time_scale: time_scale.to_string(),
+            reason,
+        })
+    };
+    match (time_scale, given) {
+        ("JD", None) => Ok(0.0),
+        ("MJD", None) => Ok(2_400_000.5),
+        ("days", Some(z)) if z.is_finite() => Ok(z),
+        ("days", _) => refuse("plain days need the JD of their zero"),
+        ("JD" | "MJD", Some(_)) => refuse("a JD of the time zero is only for plain days"),
+        _ => refuse("unknown time scale"),
+    }
+}
+
 impl InversionData {
     /// From the fitting module's data (its blocks and which have free zero points).
     pub fn from_fit_data(data: &FitData) -> Result<InversionData, InversionError> {
@@ -494,6 +531,16 @@ impl InversionData {
     /// ephemeris: what a period search on the raw magnitudes should remove first.
     pub fn distance_mag(&self) -> Option<&[f64]> {
         self.ephemeris.as_ref().map(|e| e.distance_mag.as_slice())
+    }
+
+    /// `mag` (the data's magnitudes, as given) reduced to unit distances, `mag - 5 log10(r
+    /// Delta)`, when the ephemeris gives a distance term that is not zero everywhere: what a
+    /// period search should see (a distance trend is no period). `None` otherwise.
+    pub fn distance_reduced_mag(&self, mag: &[f64]) -> Option<Vec<f64>> {
+        let dm = self.distance_mag()?;
+        dm.iter()
+            .any(|&d| d != 0.0)
+            .then(|| mag.iter().zip(dm).map(|(m, d)| m - d).collect())
     }
 
     /// Phase angles of the points, deg, with an ephemeris.
@@ -1195,6 +1242,41 @@ pub fn seeds_from_report(report: &crate::analysis::Report, max: usize) -> Vec<Se
         }
     }
     out
+}
+
+/// Which seeds [`seeds_from_analysis`] draws from the blind analysis.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeedChoice {
+    /// Ranked readings, best first ([`seeds_from_report`]).
+    pub ranked: usize,
+    /// Every small reading of the best pair too ([`lattice_seeds`]).
+    pub lattice: bool,
+    /// The best readings of each neighbouring lattice ([`alternative_seeds`]); 0 for none.
+    pub alternative_per_lattice: usize,
+}
+
+/// The seeds of the blind analysis `report` of `data` (run with `opts`): its ranked readings and
+/// single period, then the lattice seeds and the neighbouring lattices' readings as `choice`
+/// asks; `progress` follows the neighbours' ranking (the slow part).
+pub fn seeds_from_analysis(
+    data: &crate::fitting::FitData,
+    report: &crate::analysis::Report,
+    opts: &crate::analysis::AnalysisOptions,
+    choice: SeedChoice,
+    progress: &dyn Progress,
+) -> Result<Vec<Seed>, crate::analysis::AnalysisError> {
+    let mut seeds = seeds_from_report(report, choice.ranked);
+    if choice.lattice {
+        seeds.extend(lattice_seeds(report, data.span_days()));
+    }
+    seeds.extend(alternative_seeds(
+        data,
+        report,
+        opts,
+        choice.alternative_per_lattice,
+        progress,
+    )?);
+    Ok(seeds)
 }
 
 /// A ranked reading as a seed, with the shape and geometry its ranking found.
