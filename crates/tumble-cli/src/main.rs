@@ -37,6 +37,7 @@ mod output;
 mod plot;
 mod progress_bar;
 mod recovery_cmd;
+mod recovery_report;
 mod reproduce_cmd;
 mod scenario;
 mod simulate_cmd;

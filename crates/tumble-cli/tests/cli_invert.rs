@@ -140,10 +140,28 @@ fn invert_refuses_bad_flags_before_working() {
     }
     fs::write(&csv, text).unwrap();
     let out = dir.path().join("out");
+    // Seeds given as text are read (by the library) before any work, and their errors name
+    // the flag or the file.
+    let not_summary = dir.path().join("not_summary.json");
+    fs::write(&not_summary, r#"{"verdict": "tumbling"}"#).unwrap();
+    let not_summary = not_summary.to_str().unwrap();
     for (flags, what) in [
         (vec!["--phase-deg", "170"], "phase_deg"),
         (vec!["--seeds", "0"], "--seeds"),
         (vec!["--noise-widths=-1"], "noise_widths"),
+        (
+            vec!["--seed-hours", "LAM:8.9"],
+            "--seed-hours \"LAM:8.9\": expected",
+        ),
+        (vec!["--seed-hours", "PA:-2"], "must be positive"),
+        (
+            vec!["--analysis", not_summary],
+            "not_summary.json: no readings_ranked",
+        ),
+        (
+            vec!["--analysis", "missing.json"],
+            "cannot read missing.json",
+        ),
     ] {
         let o = tumble()
             .arg("invert")

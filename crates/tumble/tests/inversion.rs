@@ -8,6 +8,7 @@ use tumble::fitting::FitData;
 use tumble::inversion::{
     InversionData, InversionError, InversionOptions, ModelParams, RotationModel, Seed,
     equivalent_poles, invert, model_mag, pole_angles_deg, pole_separation_deg, seeds_from_report,
+    time_zero_jd,
 };
 use tumble::progress::NoProgress;
 use tumble::rendering::{RenderPath, Scene, render};
@@ -462,6 +463,53 @@ fn with_apparition(fd: &FitData, ref_jd: f64, reduced: bool) -> InversionData {
             reduced_magnitudes: reduced,
         })
         .unwrap()
+}
+
+/// A time column is placed on the JD scale by its scale (JD 0 and MJD 2 400 000.5 as defined;
+/// plain days only with their zero given), and the blind analysis sees magnitudes reduced by the
+/// distance term exactly when the ephemeris gives one: `5 log10(r Delta)` goes from about -0.1
+/// to +0.6 mag over this apparition (r from 1.5 to 1.7 AU, Delta from 0.6 to 0.8 AU).
+#[test]
+fn the_data_are_placed_on_the_ephemeris() {
+    assert_eq!(time_zero_jd("JD", None), Ok(0.0));
+    assert_eq!(time_zero_jd("MJD", None), Ok(2_400_000.5));
+    assert_eq!(time_zero_jd("days", Some(2_460_000.5)), Ok(2_460_000.5));
+    for (scale, given) in [
+        ("days", None),
+        ("days", Some(f64::NAN)),
+        ("JD", Some(1.0)),
+        ("UTC", None),
+    ] {
+        assert!(
+            matches!(
+                time_zero_jd(scale, given),
+                Err(InversionError::TimeScale { .. })
+            ),
+            "{scale} {given:?}"
+        );
+    }
+    let (fd, ref_jd) = ephemeris_data(&truth_sam_ecliptic(), 0.0, 8);
+    let mag = fd.mag();
+    let raw = with_apparition(&fd, ref_jd, false);
+    let dm = raw.distance_mag().unwrap();
+    let reduced = raw.distance_reduced_mag(&mag).unwrap();
+    assert!(
+        dm.iter().any(|d| d.abs() > 0.3),
+        "a distance term of tenths of a mag"
+    );
+    for i in 0..mag.len() {
+        assert_eq!(reduced[i], mag[i] - dm[i]);
+    }
+    assert_eq!(
+        with_apparition(&fd, ref_jd, true).distance_reduced_mag(&mag),
+        None
+    );
+    assert_eq!(
+        InversionData::from_fit_data(&fd)
+            .unwrap()
+            .distance_reduced_mag(&mag),
+        None
+    );
 }
 
 /// The inversion's geometry from an ephemeris (directions computed once in ecliptic coordinates

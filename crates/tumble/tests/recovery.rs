@@ -6,8 +6,8 @@ use rand_pcg::Pcg64Mcg;
 use tumble::dynamics::Mode;
 use tumble::progress::NoProgress;
 use tumble::recovery::{
-    LatticeMatch, Rate, RecoveryOptions, draw_case, lattice_match, logistic_snr_curve, observe,
-    run, summarize,
+    CaseResult, LatticeMatch, Pattern, Rate, RecoveryOptions, draw_case, lattice_match,
+    logistic_snr_curve, observe, recognition_curves, run, summarize,
 };
 
 #[test]
@@ -87,6 +87,80 @@ fn logistic_fit_recovers_a_known_curve() {
         (c.snr90 / want90).ln().abs() < tol90,
         "{} vs {want90}",
         c.snr90
+    );
+}
+
+/// The recognition curves of hand-made results: each bin's fraction counted by hand, controls
+/// and failed cases left out, and the fitted curve 1/2 at the fit's own SNR50.
+#[test]
+fn recognition_curves_count_by_hand() {
+    let opts = RecoveryOptions {
+        cases: 60,
+        seed: 9,
+        control_fraction: 0.0,
+        patterns: vec![Pattern::Week],
+        ..RecoveryOptions::default()
+    };
+    let result = |i: usize, snr: f64, recognised: bool| CaseResult {
+        case: draw_case(&opts, i),
+        n_points: 100,
+        weakest_needed_snr: snr,
+        needed_lines: vec![],
+        single_period_rejected: recognised,
+        verdict: None,
+        delta_bic: None,
+        f1_cpd: None,
+        f2_cpd: None,
+        lattice_from_fit: LatticeMatch::None,
+        lattice_from_terms: LatticeMatch::None,
+        true_reading_rank: None,
+        readings: 0,
+        indistinguishable_readings: 0,
+        notes: vec![],
+        error: None,
+    };
+    // log10 SNR bins [0, 0.5), [0.5, 1), [1, 1.5): SNR 2 (1 of 4 recognised), 5 (2 of 4),
+    // 20 (3 of 4); none in the higher bins.
+    let mut results = Vec::new();
+    for (b, snr) in [2.0, 5.0, 20.0].into_iter().enumerate() {
+        for k in 0..4 {
+            results.push(result(results.len(), snr, k <= b));
+        }
+    }
+    let mut failed = result(results.len(), 2.0, true);
+    failed.error = Some("render failed".into());
+    results.push(failed);
+    let mut control = result(results.len(), 2.0, true);
+    control.case.mode = None;
+    assert!(control.case.is_control());
+    results.push(control);
+
+    let curves = recognition_curves(&results);
+    assert_eq!(curves.len(), 1, "one pattern drawn");
+    let c = &curves[0];
+    assert_eq!(c.pattern, Pattern::Week);
+    assert_eq!(c.binned_log10_snr, vec![0.25, 0.75, 1.25]);
+    assert_eq!(c.binned_fraction, vec![0.25, 0.5, 0.75]);
+    assert_eq!(c.fit_log10_snr.len(), 61);
+    assert_eq!(c.fit_log10_snr[0], -0.5);
+    // 12 tumblers: the logistic fit runs, and its curve passes 1/2 at its SNR50 (within the
+    // grid's step of 0.06 in log10 SNR, where the slope is at most b/4 per unit).
+    let pts: Vec<(f64, bool)> = results[..12]
+        .iter()
+        .map(|r| (r.weakest_needed_snr, r.single_period_rejected))
+        .collect();
+    let fit = logistic_snr_curve(&pts).unwrap();
+    let at = fit.snr50.log10();
+    let i = c
+        .fit_log10_snr
+        .iter()
+        .position(|&x| x >= at)
+        .expect("SNR50 on the grid");
+    let tol = fit.b / 4.0 * 0.06;
+    assert!(
+        (c.fit_fraction[i] - 0.5).abs() <= tol + 1e-12,
+        "{} at {at}",
+        c.fit_fraction[i]
     );
 }
 

@@ -53,8 +53,8 @@
 mod summary;
 
 pub use summary::{
-    Bin, HEADLINE_SNR, PatternSummary, Rate, SnrCurve, Summary, logistic_snr_curve, snr_curve,
-    summarize,
+    Bin, HEADLINE_SNR, PatternSummary, Rate, RecognitionCurve, SnrCurve, Summary,
+    logistic_snr_curve, recognition_curves, snr_curve, summarize,
 };
 
 use std::f64::consts::PI;

@@ -6,6 +6,8 @@
 //!   of the weakest needed line, `p = 1/(1 + exp(-(a + b log10 SNR)))`, fitted by maximum likelihood
 //!   (Newton's method on the two parameters). `SNR_q = 10^((logit(q) - a)/b)`; its standard error
 //!   comes from the inverse Fisher information by the delta method, reported as a factor on SNR.
+//! - [`recognition_curves`] gives, per sampling pattern, that curve on a grid beside the binned
+//!   fractions it was fitted to (half-decade bins of `log10 SNR` from 0 to 3), for plotting.
 
 use super::{CaseResult, LatticeMatch, Pattern, Photometry};
 
@@ -328,4 +330,69 @@ pub fn summarize(results: &[CaseResult]) -> Summary {
             c.case.span_days()
         }),
     }
+}
+
+/// The recognised fraction of one pattern's tumblers against `log10 SNR` of the weakest needed
+/// line: binned, and the logistic fit ([`snr_curve`]) on a grid.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct RecognitionCurve {
+    pub pattern: Pattern,
+    /// Centres of the half-decade bins that hold cases, and the recognised fraction in each.
+    pub binned_log10_snr: Vec<f64>,
+    pub binned_fraction: Vec<f64>,
+    /// `log10 SNR` from -0.5 to 3.1 in steps of 0.06, and the fitted fraction (`NaN` where no
+    /// curve could be fitted).
+    pub fit_log10_snr: Vec<f64>,
+    pub fit_fraction: Vec<f64>,
+}
+
+/// Edges of the half-decade bins of `log10 SNR`.
+const LOG10_SNR_BIN_EDGES: [f64; 7] = [0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0];
+
+/// Per sampling pattern with analysed tumblers (in [`Pattern::ALL`] order): the recognised
+/// fraction against `log10 SNR`, binned and fitted.
+pub fn recognition_curves(results: &[CaseResult]) -> Vec<RecognitionCurve> {
+    let mut out = Vec::new();
+    for p in Pattern::ALL {
+        let sel: Vec<&CaseResult> = results
+            .iter()
+            .filter(|c| c.case.pattern == p && !c.case.is_control() && c.error.is_none())
+            .collect();
+        if sel.is_empty() {
+            continue;
+        }
+        let curve = snr_curve(&sel);
+        let (mut bx, mut by) = (Vec::new(), Vec::new());
+        for w in LOG10_SNR_BIN_EDGES.windows(2) {
+            let inside: Vec<&&CaseResult> = sel
+                .iter()
+                .filter(|c| {
+                    let l = c.weakest_needed_snr.max(1e-3).log10();
+                    l >= w[0] && l < w[1]
+                })
+                .collect();
+            if !inside.is_empty() {
+                bx.push(0.5 * (w[0] + w[1]));
+                by.push(
+                    inside.iter().filter(|c| c.recognised()).count() as f64 / inside.len() as f64,
+                );
+            }
+        }
+        let cx: Vec<f64> = (0..=60).map(|i| -0.5 + 0.06 * i as f64).collect();
+        let cy: Vec<f64> = match curve {
+            Some(c) => cx
+                .iter()
+                .map(|&x| 1.0 / (1.0 + (-(c.a + c.b * x)).exp()))
+                .collect(),
+            None => vec![f64::NAN; cx.len()],
+        };
+        out.push(RecognitionCurve {
+            pattern: p,
+            binned_log10_snr: bx,
+            binned_fraction: by,
+            fit_log10_snr: cx,
+            fit_fraction: cy,
+        });
+    }
+    out
 }
