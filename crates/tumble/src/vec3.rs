@@ -4,7 +4,7 @@
 //! Each helper is written out component by component, in a fixed order of operations and without
 //! `mul_add`, so that every caller gets the bits it had when it wrote the formula inline: e.g.
 //! `dot` is `(a0 b0 + a1 b1) + a2 b2`, and `norm` is `sqrt(dot(v, v))`. Where two callers
-//! normalise differently, both ways are kept under their own names: [`unit`] divides each
+//! normalise differently, both ways are kept under their own names: [`unit()`] divides each
 //! component by the norm, [`unit_by_reciprocal`] multiplies by `1/norm` (one division instead of
 //! three; the two can differ in the last bit).
 
