@@ -63,6 +63,13 @@
 //! solution lists them, and two solutions that differ only by them are one minimum. With an
 //! ephemeris they are listed too (as ecliptic `lambda, beta`), but they are distinct minima.
 //!
+//! # Around the search
+//!
+//! Seeds come from the blind analysis ([`seeds_from_analysis`]) or from text: `MODE:P1[,P2]` in
+//! hours and a prior analysis's summary JSON ([`parse_seed_hours`], [`seeds_from_summary_json`]).
+//! An [`Inversion`] becomes the report of `tumble invert` (`solutions.json`) through
+//! [`InversionReport::new`]: periods in hours, undefined values `None`.
+//!
 //! Left for later: free moment ratios (a non-uniform body), a convex mesh, torques.
 
 use nalgebra::{DMatrix, DVector};
