@@ -63,6 +63,13 @@
 //! solution lists them, and two solutions that differ only by them are one minimum. With an
 //! ephemeris they are listed too (as ecliptic `lambda, beta`), but they are distinct minima.
 //!
+//! # Around the search
+//!
+//! Seeds come from the blind analysis ([`seeds_from_analysis`]) or from text: `MODE:P1[,P2]` in
+//! hours and a prior analysis's summary JSON ([`parse_seed_hours`], [`seeds_from_summary_json`]).
+//! An [`Inversion`] becomes the report of `tumble invert` (`solutions.json`) through
+//! [`InversionReport::new`]: periods in hours, undefined values `None`.
+//!
 //! Left for later: free moment ratios (a non-uniform body), a convex mesh, torques.
 
 use nalgebra::{DMatrix, DVector};
@@ -79,6 +86,17 @@ use crate::progress::Progress;
 use crate::rendering::flux_at_attitude;
 use crate::scattering::ScatteringLaw;
 use crate::shapes::Mesh;
+use crate::vec3::{cross, dot, mat_t_vec, norm, unit};
+
+mod law_preset;
+mod report;
+mod seed_text;
+pub use law_preset::LawPreset;
+pub use report::{
+    EclipticPoleReport, HOURS_PER_DAY, InversionReport, PoleAnglesReport, ProfilePointReport,
+    ProfilesReport, SeedReport, SolutionReport,
+};
+pub use seed_text::{SeedTextError, parse_seed_hours, seeds_from_summary_json};
 
 /// Errors of the inversion.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -101,6 +119,12 @@ pub enum InversionError {
     NoSolution,
     #[error("geometry: {0}")]
     Geometry(String),
+    /// The data's time column cannot be placed on the ephemeris's JD scale ([`time_zero_jd`]).
+    #[error("the time column ({time_scale}) cannot be placed on the ephemeris: {reason}")]
+    TimeScale {
+        time_scale: String,
+        reason: &'static str,
+    },
     /// The best model is no better (by the BIC) than constant magnitudes: nothing to invert.
     #[error(
         "the data show no variation the model explains: chi^2 {chi2_best:.1} against {chi2_constant:.1} for constant magnitudes (BIC better by only {bic_gain:.1}, need {need})"
@@ -237,14 +261,14 @@ impl ModelParams {
 /// zero phase, where there is no scattering plane.
 fn scattering_frame(observer: [f64; 3], sun: [f64; 3]) -> Option<[[f64; 3]; 3]> {
     let o = observer;
-    let so = dot3(sun, o);
+    let so = dot(sun, o);
     let ex = [0, 1, 2].map(|k| sun[k] - so * o[k]);
-    let len = dot3(ex, ex).sqrt();
+    let len = norm(ex);
     if len < 1e-9 {
         return None;
     }
     let ex = ex.map(|v| v / len);
-    Some([ex, cross3(o, ex), o])
+    Some([ex, cross(o, ex), o])
 }
 
 /// The poles a fixed geometry cannot tell apart, in the scattering frame
@@ -259,7 +283,7 @@ pub fn equivalent_poles(pole: [f64; 3], phase_deg: f64) -> [[f64; 3]; 4] {
     let h = 0.5 * phase_deg.to_radians();
     // The bisector of the observer (z) and the Sun (in the x-z plane at the phase angle).
     let bis = [h.sin(), 0.0, h.cos()];
-    let d = pole[0] * bis[0] + pole[1] * bis[1] + pole[2] * bis[2];
+    let d = dot(pole, bis);
     let swapped = [0, 1, 2].map(|k| 2.0 * d * bis[k] - pole[k]);
     let mirror = |v: [f64; 3]| [-v[0], v[1], -v[2]];
     [pole, mirror(pole), swapped, mirror(swapped)]
@@ -284,12 +308,7 @@ pub fn pole_separation_deg(a: &ModelParams, b: &ModelParams) -> Option<(f64, f64
     }
     let p = a.pole_in_scattering_frame()?;
     let q = b.pole_in_scattering_frame()?;
-    let ang = |u: [f64; 3], v: [f64; 3]| {
-        (u[0] * v[0] + u[1] * v[1] + u[2] * v[2])
-            .clamp(-1.0, 1.0)
-            .acos()
-            .to_degrees()
-    };
+    let ang = |u: [f64; 3], v: [f64; 3]| dot(u, v).clamp(-1.0, 1.0).acos().to_degrees();
     let nearest = equivalent_poles(q, b.phase_deg)
         .iter()
         .map(|&e| ang(p, e))
@@ -329,22 +348,6 @@ fn model_mag_in(
             }
         })
         .collect()
-}
-
-fn dot3(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross3(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn mat_t_vec(r: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
-    [0, 1, 2].map(|j| r[0][j] * v[0] + r[1][j] * v[1] + r[2][j] * v[2])
 }
 
 /// The photometry the inversion fits: times from the reference time, magnitudes, weights and the
@@ -404,6 +407,27 @@ pub struct EphemerisInput {
     /// The magnitudes are already reduced to unit distances (e.g. absolute magnitudes); else
     /// `5 log10(r Delta)` is part of the model.
     pub reduced_magnitudes: bool,
+}
+
+/// The JD of the zero of a time column in `time_scale` (`JD`, `MJD` or plain `days`), for
+/// [`EphemerisInput::reference_jd`]: 0 for JD, 2 400 000.5 for MJD, and `given` (which only
+/// plain days take, and need) for days. TDB is taken as the data's scale: the ~69 s of TT - UTC
+/// move the geometry by a negligible amount, and the rotation phase is fitted.
+pub fn time_zero_jd(time_scale: &str, given: Option<f64>) -> Result<f64, InversionError> {
+    let refuse = |reason| {
+        Err(InversionError::TimeScale {
+            time_scale: time_scale.to_string(),
+            reason,
+        })
+    };
+    match (time_scale, given) {
+        ("JD", None) => Ok(0.0),
+        ("MJD", None) => Ok(2_400_000.5),
+        ("days", Some(z)) if z.is_finite() => Ok(z),
+        ("days", _) => refuse("plain days need the JD of their zero"),
+        ("JD" | "MJD", Some(_)) => refuse("a JD of the time zero is only for plain days"),
+        _ => refuse("unknown time scale"),
+    }
 }
 
 impl InversionData {
@@ -490,10 +514,10 @@ impl InversionData {
             } else {
                 [1.0, 0.0, 0.0]
             };
-            let d = dot3(t, o);
+            let d = dot(t, o);
             let v = [0, 1, 2].map(|k| t[k] - d * o[k]);
-            let ex = v.map(|c| c / dot3(v, v).sqrt());
-            [ex, cross3(o, ex), o]
+            let ex = unit(v);
+            [ex, cross(o, ex), o]
         });
         pts.phase_ref_deg = r.phase_rad.to_degrees();
         if pts.phase_deg.iter().any(|&a| a > PHASE_MAX_DEG) {
@@ -514,6 +538,16 @@ impl InversionData {
     /// ephemeris: what a period search on the raw magnitudes should remove first.
     pub fn distance_mag(&self) -> Option<&[f64]> {
         self.ephemeris.as_ref().map(|e| e.distance_mag.as_slice())
+    }
+
+    /// `mag` (the data's magnitudes, as given) reduced to unit distances, `mag - 5 log10(r
+    /// Delta)`, when the ephemeris gives a distance term that is not zero everywhere: what a
+    /// period search should see (a distance trend is no period). `None` otherwise.
+    pub fn distance_reduced_mag(&self, mag: &[f64]) -> Option<Vec<f64>> {
+        let dm = self.distance_mag()?;
+        dm.iter()
+            .any(|&d| d != 0.0)
+            .then(|| mag.iter().zip(dm).map(|(m, d)| m - d).collect())
     }
 
     /// Phase angles of the points, deg, with an ephemeris.
@@ -606,7 +640,7 @@ impl InversionData {
                 let law = self
                     .facets
                     .as_ref()
-                    .map(|f| f.law.at_phase(dot3(observer, sun).clamp(-1.0, 1.0).acos()));
+                    .map(|f| f.law.at_phase(dot(observer, sun).clamp(-1.0, 1.0).acos()));
                 self.t_days
                     .iter()
                     .map(|&t| mag(brightness(sun, observer, t, law.as_ref())))
@@ -617,7 +651,7 @@ impl InversionData {
                     return None;
                 }
                 let rot = ecliptic_to_inertial(p.lambda_deg.to_radians(), p.beta_deg.to_radians());
-                let turn = |v: [f64; 3]| [dot3(rot[0], v), dot3(rot[1], v), dot3(rot[2], v)];
+                let turn = |v: [f64; 3]| [dot(rot[0], v), dot(rot[1], v), dot(rot[2], v)];
                 (0..self.len())
                     .map(|k| {
                         let law = self
@@ -1217,6 +1251,41 @@ pub fn seeds_from_report(report: &crate::analysis::Report, max: usize) -> Vec<Se
     out
 }
 
+/// Which seeds [`seeds_from_analysis`] draws from the blind analysis.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeedChoice {
+    /// Ranked readings, best first ([`seeds_from_report`]).
+    pub ranked: usize,
+    /// Every small reading of the best pair too ([`lattice_seeds`]).
+    pub lattice: bool,
+    /// The best readings of each neighbouring lattice ([`alternative_seeds`]); 0 for none.
+    pub alternative_per_lattice: usize,
+}
+
+/// The seeds of the blind analysis `report` of `data` (run with `opts`): its ranked readings and
+/// single period, then the lattice seeds and the neighbouring lattices' readings as `choice`
+/// asks; `progress` follows the neighbours' ranking (the slow part).
+pub fn seeds_from_analysis(
+    data: &crate::fitting::FitData,
+    report: &crate::analysis::Report,
+    opts: &crate::analysis::AnalysisOptions,
+    choice: SeedChoice,
+    progress: &dyn Progress,
+) -> Result<Vec<Seed>, crate::analysis::AnalysisError> {
+    let mut seeds = seeds_from_report(report, choice.ranked);
+    if choice.lattice {
+        seeds.extend(lattice_seeds(report, data.span_days()));
+    }
+    seeds.extend(alternative_seeds(
+        data,
+        report,
+        opts,
+        choice.alternative_per_lattice,
+        progress,
+    )?);
+    Ok(seeds)
+}
+
 /// A ranked reading as a seed, with the shape and geometry its ranking found.
 fn seed_of_reading(r: &crate::analysis::RankedReading) -> Seed {
     let m = r.model.as_ref();
@@ -1598,7 +1667,7 @@ fn search_pass(
     let near = |a: &ModelParams, b: &ModelParams| {
         let rel = |x: f64, y: f64| (x / y - 1.0).abs() < 1e-3 || (x.is_nan() && y.is_nan());
         let same_pole = match (pole_vector(a), pole_vector(b)) {
-            (Some(u), Some(v)) => dot3(u, v) >= 10f64.to_radians().cos(),
+            (Some(u), Some(v)) => dot(u, v) >= 10f64.to_radians().cos(),
             _ => false,
         };
         rel(a.p_phi_l_days, b.p_phi_l_days)
@@ -1969,7 +2038,7 @@ impl EphemerisPoints {
 
     fn ecliptic_to_scattering(&self, v: [f64; 3]) -> [f64; 3] {
         let [ex, ey, ez] = self.axes_ref;
-        [dot3(v, ex), dot3(v, ey), dot3(v, ez)]
+        [dot(v, ex), dot(v, ey), dot(v, ez)]
     }
 }
 
@@ -1999,7 +2068,7 @@ impl InversionData {
         }
         let p = ecliptic_vector(a.lambda_deg, a.beta_deg);
         let q = ecliptic_vector(b.lambda_deg, b.beta_deg);
-        let ang = |u: [f64; 3], v: [f64; 3]| dot3(u, v).clamp(-1.0, 1.0).acos().to_degrees();
+        let ang = |u: [f64; 3], v: [f64; 3]| dot(u, v).clamp(-1.0, 1.0).acos().to_degrees();
         let nearest = equivalent_poles(e.ecliptic_to_scattering(q), e.phase_ref_deg)
             .iter()
             .map(|&v| ang(p, e.scattering_to_ecliptic(v)))
@@ -2155,7 +2224,7 @@ fn same_minimum(a: &Solution, b: &Solution) -> bool {
     if a.params.lambda_deg.is_finite() && b.params.lambda_deg.is_finite() {
         let u = ecliptic_vector(a.params.lambda_deg, a.params.beta_deg);
         let v = ecliptic_vector(b.params.lambda_deg, b.params.beta_deg);
-        return dot3(u, v).clamp(-1.0, 1.0).acos().to_degrees() <= 5.0;
+        return dot(u, v).clamp(-1.0, 1.0).acos().to_degrees() <= 5.0;
     }
     pole_separation_deg(&a.params, &b.params).is_some_and(|(d, m)| d.min(m) <= 5.0)
 }
