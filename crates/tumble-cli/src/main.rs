@@ -27,6 +27,7 @@ fn print_line(args: std::fmt::Arguments<'_>) {
 }
 
 mod analyze_cmd;
+mod analyze_report;
 mod csvio;
 mod html;
 mod identify_cmd;

@@ -1,4 +1,15 @@
-//! Time series of magnitudes: the input of the observing-run simulation and of every spectrum.
+//! Time series of magnitudes: the one input type of the observing-run simulation, every spectrum
+//! and every fit.
+//!
+//! A [`TimeSeries`] is `(t, mag, mag_err)` sorted by time, with optional *blocks*: the night,
+//! session or telescope of each point, and per block whether its zero point is on the common
+//! calibrated system (fixed) or floats (relative photometry, fitted by [`crate::fitting`]).
+//! ALCDEF files ([`crate::alcdef::Combined::to_series`]), CSV text ([`csv::parse`]) and rendered
+//! lightcurves ([`crate::rendering::Lightcurve::to_series`]) all arrive here; the fits build on
+//! it ([`crate::fitting::FitData::from_series`]) and share its checks
+//! ([`TimeSeries::check_columns`]).
+
+pub mod csv;
 
 /// What is wrong with a time series.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -34,6 +45,26 @@ pub enum TimeSeriesError {
     /// All times are equal: no time base, no frequency resolution.
     #[error("all {n} points have the same time {t_days} d: the series has no time span")]
     ZeroSpan { n: usize, t_days: f64 },
+    /// The block column's length is not the number of points.
+    #[error("{blocks} block indices for {points} points")]
+    BlockLength { points: usize, blocks: usize },
+    /// A point names a block that has no zero-point flag.
+    #[error("block {block} at point {index} (0-based, in input order) is not below the {n_blocks} blocks")]
+    BlockIndex {
+        index: usize,
+        block: usize,
+        n_blocks: usize,
+    },
+}
+
+/// The blocks of a series (nights, sessions, telescopes) and their zero points.
+#[derive(Debug, Clone, PartialEq)]
+struct Blocks {
+    /// The block of each point, in time order (an index into `zero_point_fitted`).
+    of_point: Vec<usize>,
+    /// Per block: `true` when its zero point floats (fitted), `false` when it is on the
+    /// calibrated system the fixed blocks share.
+    zero_point_fitted: Vec<bool>,
 }
 
 /// A time series `(t, mag, mag_err)`, sorted by time (stably, so duplicate times keep their input
@@ -46,6 +77,8 @@ pub struct TimeSeries {
     mag_err: Option<Vec<f64>>,
     /// `order[k]` is the input index of sorted point k.
     order: Vec<usize>,
+    /// `None`: one block on one zero point.
+    blocks: Option<Blocks>,
 }
 
 impl TimeSeries {
@@ -56,7 +89,27 @@ impl TimeSeries {
         mag: Vec<f64>,
         mag_err: Option<Vec<f64>>,
     ) -> Result<TimeSeries, TimeSeriesError> {
-        let errs = mag_err.as_ref().map_or(t_days.len(), Vec::len);
+        Self::check_columns(&t_days, &mag, mag_err.as_deref())?;
+        let mut order: Vec<usize> = (0..t_days.len()).collect();
+        order.sort_by(|&a, &b| t_days[a].total_cmp(&t_days[b]));
+        let pick = |v: &Vec<f64>| order.iter().map(|&k| v[k]).collect::<Vec<f64>>();
+        Ok(TimeSeries {
+            t_days: pick(&t_days),
+            mag: pick(&mag),
+            mag_err: mag_err.as_ref().map(pick),
+            order,
+            blocks: None,
+        })
+    }
+
+    /// The checks of [`TimeSeries::new`] alone, for a consumer that keeps its own copy of the
+    /// columns (equal lengths, at least one point, finite values, positive errors).
+    pub fn check_columns(
+        t_days: &[f64],
+        mag: &[f64],
+        mag_err: Option<&[f64]>,
+    ) -> Result<(), TimeSeriesError> {
+        let errs = mag_err.map_or(t_days.len(), <[f64]>::len);
         if t_days.len() != mag.len() || errs != t_days.len() {
             return Err(TimeSeriesError::LengthMismatch {
                 times: t_days.len(),
@@ -67,7 +120,7 @@ impl TimeSeries {
         if t_days.is_empty() {
             return Err(TimeSeriesError::Empty);
         }
-        for (column, values) in [("time", &t_days), ("mag", &mag)] {
+        for (column, values) in [("time", t_days), ("mag", mag)] {
             if let Some((index, &value)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
                 return Err(TimeSeriesError::NonFinite {
                     column,
@@ -76,7 +129,7 @@ impl TimeSeries {
                 });
             }
         }
-        if let Some(e) = &mag_err {
+        if let Some(e) = mag_err {
             if let Some((index, &value)) = e.iter().enumerate().find(|(_, v)| !v.is_finite()) {
                 return Err(TimeSeriesError::NonFinite {
                     column: "mag_err",
@@ -88,15 +141,39 @@ impl TimeSeries {
                 return Err(TimeSeriesError::NonPositiveError { index, value });
             }
         }
-        let mut order: Vec<usize> = (0..t_days.len()).collect();
-        order.sort_by(|&a, &b| t_days[a].total_cmp(&t_days[b]));
-        let pick = |v: &Vec<f64>| order.iter().map(|&k| v[k]).collect::<Vec<f64>>();
-        Ok(TimeSeries {
-            t_days: pick(&t_days),
-            mag: pick(&mag),
-            mag_err: mag_err.as_ref().map(pick),
-            order,
-        })
+        Ok(())
+    }
+
+    /// Assign the points to blocks: `block[i]` is the block of input point `i` (the order given to
+    /// [`TimeSeries::new`]), `zero_point_fitted[b]` whether block `b`'s zero point floats. Blocks
+    /// may be empty (a flag without points).
+    pub fn with_blocks(
+        mut self,
+        block: &[usize],
+        zero_point_fitted: &[bool],
+    ) -> Result<TimeSeries, TimeSeriesError> {
+        if block.len() != self.len() {
+            return Err(TimeSeriesError::BlockLength {
+                points: self.len(),
+                blocks: block.len(),
+            });
+        }
+        if let Some((index, &b)) = block
+            .iter()
+            .enumerate()
+            .find(|(_, b)| **b >= zero_point_fitted.len())
+        {
+            return Err(TimeSeriesError::BlockIndex {
+                index,
+                block: b,
+                n_blocks: zero_point_fitted.len(),
+            });
+        }
+        self.blocks = Some(Blocks {
+            of_point: self.order.iter().map(|&i| block[i]).collect(),
+            zero_point_fitted: zero_point_fitted.to_vec(),
+        });
+        Ok(self)
     }
 
     /// Number of points.
@@ -118,6 +195,16 @@ impl TimeSeries {
     /// Magnitude errors in time order, when given.
     pub fn mag_err(&self) -> Option<&[f64]> {
         self.mag_err.as_deref()
+    }
+    /// The block of each point in time order, when blocks were given.
+    pub fn blocks(&self) -> Option<&[usize]> {
+        self.blocks.as_ref().map(|b| b.of_point.as_slice())
+    }
+    /// Per block: whether its zero point floats; `[false]` (one calibrated block) without blocks.
+    pub fn zero_point_fitted(&self) -> &[bool] {
+        self.blocks
+            .as_ref()
+            .map_or(&[false], |b| b.zero_point_fitted.as_slice())
     }
     /// Input index of each sorted point.
     pub fn input_order(&self) -> &[usize] {

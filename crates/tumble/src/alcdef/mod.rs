@@ -61,6 +61,8 @@
 mod combine;
 mod parse;
 
+use crate::timeseries::{TimeSeries, TimeSeriesError};
+
 pub use combine::combine;
 pub use parse::{MAX_WARNINGS_PER_KIND, parse, parse_bytes};
 
@@ -381,6 +383,16 @@ pub struct Combined {
     /// What was done, once per kind, naming the blocks; notes starting with `warning:` flag
     /// combinations that may bias the result (mixed time frames, bands or distances).
     pub notes: Vec<String>,
+}
+
+impl Combined {
+    /// The combined points as one [`TimeSeries`] (sorted by time, stably), each point in its
+    /// block with the block's zero-point flag ([`BlockSummary::fit_offset`]).
+    pub fn to_series(&self) -> Result<TimeSeries, TimeSeriesError> {
+        let zero_point_fitted: Vec<bool> = self.blocks.iter().map(|b| b.fit_offset).collect();
+        TimeSeries::new(self.t_jd.clone(), self.mag.clone(), self.mag_err.clone())?
+            .with_blocks(&self.block, &zero_point_fitted)
+    }
 }
 
 /// What [`combine`] did to one block.

@@ -18,6 +18,9 @@
 //! mode, `P_phi_L` and `P_psi` agree (to [`SAME_READING_REL`]), and are merged.
 
 mod rank;
+pub mod summary;
+
+pub use summary::{Published, Source, Study, Summary, study, summarize};
 
 pub use rank::{
     CommonLines, HALF_LINE_SNR, INDISTINGUISHABLE_DCHI2, MisfitDetail, RankOptions,
@@ -68,6 +71,10 @@ pub enum AnalysisError {
     Fit(#[from] FitError),
     #[error(transparent)]
     Interpret(#[from] InterpretError),
+    #[error(transparent)]
+    Spectra(#[from] crate::spectra::SpectraError),
+    #[error(transparent)]
+    Series(#[from] crate::timeseries::TimeSeriesError),
     #[error("invalid analysis option {name} = {value}: {reason}")]
     InvalidOption {
         name: &'static str,

@@ -52,6 +52,7 @@ mod search;
 
 use nalgebra::DMatrix;
 
+use crate::timeseries::{TimeSeries, TimeSeriesError};
 use crate::tolerances::FIT_MIN_COMBINATION_RESOLUTIONS;
 
 pub use model::{min_combination_cpd, terms};
@@ -102,6 +103,62 @@ pub enum FitError {
     Spectra(#[from] crate::spectra::SpectraError),
 }
 
+/// The checks of a series' columns are [`TimeSeries`]'s; they keep the fit's error variants.
+impl From<TimeSeriesError> for FitError {
+    fn from(e: TimeSeriesError) -> FitError {
+        match e {
+            TimeSeriesError::LengthMismatch { times, mags, .. } if mags != times => {
+                FitError::LengthMismatch {
+                    times,
+                    mags,
+                    other: mags,
+                    what: "magnitudes",
+                }
+            }
+            TimeSeriesError::LengthMismatch { times, mags, errs } => FitError::LengthMismatch {
+                times,
+                mags,
+                other: errs,
+                what: "errors",
+            },
+            TimeSeriesError::NonFinite {
+                column,
+                index,
+                value,
+            } => FitError::InvalidValue {
+                column,
+                index,
+                value,
+            },
+            TimeSeriesError::NonPositiveError { index, value } => FitError::InvalidValue {
+                column: "mag_err",
+                index,
+                value,
+            },
+            TimeSeriesError::BlockIndex { index, block, .. } => FitError::InvalidValue {
+                column: "block index",
+                index,
+                value: block as f64,
+            },
+            TimeSeriesError::BlockLength { points, blocks } => FitError::LengthMismatch {
+                times: points,
+                mags: points,
+                other: blocks,
+                what: "block indices",
+            },
+            TimeSeriesError::ZeroSpan { .. } => FitError::ZeroSpan,
+            TimeSeriesError::Empty => FitError::TooFewPoints {
+                points: 0,
+                parameters: 2,
+            },
+            TimeSeriesError::TooShort { actual, minimum, .. } => FitError::TooFewPoints {
+                points: actual,
+                parameters: minimum,
+            },
+        }
+    }
+}
+
 /// Data prepared for fitting: times from the middle of the span, magnitudes less their block
 /// means (which the reported zero points put back), weights, and the zero-point columns.
 #[derive(Debug, Clone, PartialEq)]
@@ -121,51 +178,15 @@ pub struct FitData {
 }
 
 impl FitData {
-    /// One block, zero point common to all points. `mag_err` (if given) must be positive.
+    /// One block, zero point common to all points. `mag_err` (if given) must be positive. The
+    /// columns are checked by [`TimeSeries::check_columns`] (its errors become [`FitError`]s)
+    /// and kept in the order given.
     pub fn new(t_days: &[f64], mag: &[f64], mag_err: Option<&[f64]>) -> Result<FitData, FitError> {
         let n = t_days.len();
-        if mag.len() != n {
-            return Err(FitError::LengthMismatch {
-                times: n,
-                mags: mag.len(),
-                other: mag.len(),
-                what: "magnitudes",
-            });
-        }
-        if let Some(e) = mag_err
-            && e.len() != n
-        {
-            return Err(FitError::LengthMismatch {
-                times: n,
-                mags: mag.len(),
-                other: e.len(),
-                what: "errors",
-            });
-        }
-        for (column, values) in [("time", t_days), ("mag", mag)] {
-            if let Some((index, &value)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-                return Err(FitError::InvalidValue {
-                    column,
-                    index,
-                    value,
-                });
-            }
-        }
+        // An empty series comes back as `TooFewPoints` (the `From` below).
+        TimeSeries::check_columns(t_days, mag, mag_err)?;
         let w: Vec<f64> = match mag_err {
-            Some(e) => {
-                if let Some((index, &value)) = e
-                    .iter()
-                    .enumerate()
-                    .find(|(_, v)| !(v.is_finite() && **v > 0.0))
-                {
-                    return Err(FitError::InvalidValue {
-                        column: "mag_err",
-                        index,
-                        value,
-                    });
-                }
-                e.iter().map(|s| 1.0 / (s * s)).collect()
-            }
+            Some(e) => e.iter().map(|s| 1.0 / (s * s)).collect(),
             None => vec![1.0; n],
         };
         if n < 2 {
@@ -198,6 +219,16 @@ impl FitData {
         };
         data.center();
         Ok(data)
+    }
+
+    /// The fit data of a series (in its time order), with its blocks and zero-point flags
+    /// ([`TimeSeries::with_blocks`]) when it has them.
+    pub fn from_series(series: &TimeSeries) -> Result<FitData, FitError> {
+        let data = FitData::new(series.t_days(), series.mag(), series.mag_err())?;
+        match series.blocks() {
+            Some(blocks) => data.with_groups(blocks, series.zero_point_fitted()),
+            None => Ok(data),
+        }
     }
 
     /// Assign each point to a block (`group[n] < fit_offset.len()`); blocks with
