@@ -5,19 +5,18 @@
 //! with the tables, plots and `report.html` of [`crate::analyze_report`].
 
 use std::fs;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
 use tumble::alcdef::{self, CombineOptions, ZeroPoint};
-use tumble::analysis::summary::{InputBlock, NamedBlock};
 use tumble::analysis::{AnalysisOptions, Published, Report, Source};
-use tumble::fitting::{Analysis, FitData, SearchOptions};
+use tumble::fitting::{FitData, SearchOptions};
 use tumble::interpretation::{AxisRatioRange, InterpretOptions};
 use tumble::timeseries::TimeSeries;
 
-use crate::analyze_report::{report_html, write_outputs};
-use crate::csvio::{CsvColumns, read_series_with, write_atomic};
+use crate::analyze_report::{print_summary, write_outputs};
+use crate::csvio::{CsvColumns, read_series_with};
 use crate::output::{Staging, check_out};
 use crate::progress_bar::Bar;
 
@@ -108,7 +107,7 @@ pub struct AnalyzeArgs {
     pub columns: CsvColumns,
 }
 
-/// The series and where it came from (the columns in time order, kept for `invert`).
+/// The series and where it came from (its columns in time order kept for `invert`).
 pub(crate) struct Loaded {
     pub(crate) series: TimeSeries,
     pub(crate) source: Source,
@@ -120,33 +119,25 @@ pub(crate) struct Loaded {
     pub(crate) time_scale: String,
 }
 
-fn is_alcdef(path: &Path) -> Result<bool> {
-    let bytes = fs::read(path).with_context(|| format!("cannot read {}", path.display()))?;
-    let head = String::from_utf8_lossy(&bytes[..bytes.len().min(64 * 1024)]);
-    Ok(head
-        .lines()
-        .take(200)
-        .any(|l| l.trim().eq_ignore_ascii_case("STARTMETADATA")))
-}
-
 /// Whether the input is read as ALCDEF (by `--format`, or by its content).
 pub(crate) fn input_is_alcdef(args: &AnalyzeArgs) -> Result<bool> {
     Ok(match args.format {
         InputFormat::Alcdef => true,
         InputFormat::Csv => false,
-        InputFormat::Auto => is_alcdef(&args.input)?,
+        InputFormat::Auto => alcdef::looks_like_alcdef(
+            &fs::read(&args.input)
+                .with_context(|| format!("cannot read {}", args.input.display()))?,
+        ),
     })
 }
 
 /// The series (ALCDEF blocks combined, or CSV rows with their blocks) and its source.
 fn load(args: &AnalyzeArgs) -> Result<Loaded> {
-    let path = args.input.display();
-    let mut notes = Vec::new();
-    let (series, time_scale, blocks) = if input_is_alcdef(args)? {
-        let bytes = fs::read(&args.input).with_context(|| format!("cannot read {path}"))?;
-        let at = |line, message: &str| anyhow::anyhow!("{path}:{line}: {message}");
-        let file = alcdef::parse_bytes(&bytes).map_err(|e| at(e.line, &e.message))?;
-        notes.extend(file.warnings.iter().map(|w| format!("{path}:{}: {}", w.line, w.message)));
+    let name = args.input.display().to_string();
+    let (series, source) = if input_is_alcdef(args)? {
+        let bytes = fs::read(&args.input).with_context(|| format!("cannot read {name}"))?;
+        let at = |e: alcdef::AlcdefError| anyhow::anyhow!("{name}:{}: {}", e.line, e.message);
+        let file = alcdef::parse_bytes(&bytes).map_err(at)?;
         let opts = CombineOptions {
             zero_point: match args.zero_point {
                 ZeroPointArg::Auto => ZeroPoint::Auto,
@@ -156,62 +147,25 @@ fn load(args: &AnalyzeArgs) -> Result<Loaded> {
             light_time: !args.no_light_time,
             ..CombineOptions::default()
         };
-        let c = alcdef::combine(&file, &opts).map_err(|e| at(e.line, &e.message))?;
-        notes.extend(c.notes.iter().cloned());
-        let blocks = c.blocks.iter().cloned().map(InputBlock::Alcdef).collect();
-        (c.to_series()?, "JD".to_string(), blocks)
+        let c = alcdef::combine(&file, &opts).map_err(at)?;
+        (c.to_series()?, Source::from_alcdef(&name, &file, &c))
     } else {
         let mut opts = args.columns.options();
         opts.block_col.clone_from(&args.block_col);
         opts.blocks_zero_point_fitted = args.zero_point != ZeroPointArg::Fixed;
         let read = read_series_with(&args.input, &opts)?;
-        if read.skipped_rows > 0 {
-            notes.push(format!("skipped {} invalid rows", read.skipped_rows));
-        }
-        if read.was_unsorted {
-            notes.push("the file is not in time order; sorted".into());
-        }
-        let names = match read.block_names.is_empty() {
-            true => vec![String::from("all")],
-            false => read.block_names.clone(),
-        };
-        let fit = args.block_col.is_some() && opts.blocks_zero_point_fitted;
-        let of_point = read.series.blocks().unwrap_or(&[]);
-        let blocks = names
-            .into_iter()
-            .enumerate()
-            .map(|(index, name)| {
-                InputBlock::Named(NamedBlock {
-                    fit_offset: fit,
-                    index,
-                    // Without a block column every point is in block 0.
-                    n_points: match read.series.blocks() {
-                        Some(_) => of_point.iter().filter(|&&b| b == index).count(),
-                        None => read.series.len(),
-                    },
-                    name,
-                })
-            })
-            .collect();
-        (read.series, read.time_format.to_string(), blocks)
+        let source = Source::from_csv(&name, &read);
+        (read.series, source)
     };
-    let fit_offset = series.zero_point_fitted().to_vec();
     Ok(Loaded {
         t_days: series.t_days().to_vec(),
         mag: series.mag().to_vec(),
         err: series.mag_err().map(<[f64]>::to_vec),
-        block: series
-            .blocks()
-            .map_or_else(|| vec![0; series.len()], <[usize]>::to_vec),
-        fit_offset,
-        source: Source {
-            name: path.to_string(),
-            time_scale: time_scale.clone(),
-            blocks,
-            notes,
-        },
-        time_scale,
+        block: (series.blocks()).map_or_else(|| vec![0; series.len()], <[usize]>::to_vec),
+        fit_offset: series.zero_point_fitted().to_vec(),
+        time_scale: source.time_scale.clone(),
         series,
+        source,
     })
 }
 
@@ -220,14 +174,6 @@ pub(crate) struct Prepared {
     pub loaded: Loaded,
     pub data: FitData,
     pub options: AnalysisOptions,
-}
-
-/// The published values of the flags.
-fn published(args: &AnalyzeArgs) -> Published {
-    Published {
-        period_hours: args.published_period_hours,
-        pair_per_hour: args.published_per_hour.as_ref().map(|v| [v[0], v[1]]),
-    }
 }
 
 /// Check the flags, load the series and build the analysis options (shared with `invert`).
@@ -301,16 +247,6 @@ pub(crate) fn prepare(args: &AnalyzeArgs) -> Result<Prepared> {
     })
 }
 
-fn per_hour(f_cpd: f64) -> f64 {
-    f_cpd / 24.0
-}
-
-/// Pretty JSON through a `serde_json::Value`, whose objects sort their keys: the order of the
-/// schema at every level, flattened readings included.
-pub(crate) fn pretty_json<T: serde::Serialize + ?Sized>(v: &T) -> Result<String> {
-    Ok(serde_json::to_string_pretty(&serde_json::to_value(v)?)?)
-}
-
 pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
     let Prepared {
         loaded,
@@ -323,6 +259,10 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
     for n in &report.notes {
         eprintln!("note: {n}");
     }
+    let published = Published {
+        period_hours: args.published_period_hours,
+        pair_per_hour: args.published_per_hour.as_ref().map(|v| [v[0], v[1]]),
+    };
     let clean_bar = Bar::new("CLEAN");
     let study = tumble::analysis::summarize(
         &loaded.series,
@@ -330,21 +270,14 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
         report,
         &loaded.source,
         &options,
-        &published(args),
+        &published,
         &clean_bar,
     )?;
     clean_bar.finish();
 
     let stage = Staging::begin(&args.out)?;
     let out = |name: &str| stage.join(name);
-    write_outputs(&loaded, &study, &out)?;
-    write_atomic(
-        &out("peaks.json"),
-        pretty_json(&study.summary.spectrum_peaks_per_hour)?.as_bytes(),
-    )?;
-    let text = pretty_json(&study.summary)?;
-    write_atomic(&out("summary.json"), text.as_bytes())?;
-    write_atomic(&out("report.html"), report_html(&loaded, &study).as_bytes())?;
+    let text = write_outputs(&loaded, &study, &out)?;
     stage.commit()?;
     if args.json {
         outln!("{text}");
@@ -356,56 +289,4 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<()> {
         );
     }
     Ok(())
-}
-
-fn print_summary(a: &Analysis, report: &Report) {
-    outln!(
-        "best single period: {:.5} h (order {}, BIC {:.1})",
-        24.0 * a.single.period_days(0),
-        a.single.order,
-        a.single.bic
-    );
-    match &a.two {
-        Some(two) => {
-            outln!(
-                "best two-period fit: f1 = {:.5} +- {:.5} /h, f2 = {:.5} +- {:.5} /h (order {}, BIC {:.1})",
-                per_hour(two.freqs_cpd[0]),
-                per_hour(two.sigma_freqs_cpd[0]),
-                per_hour(two.freqs_cpd[1]),
-                per_hour(two.sigma_freqs_cpd[1]),
-                two.order,
-                two.bic
-            );
-            outln!(
-                "BIC(single) - BIC(two) = {:.1}: single period {}",
-                a.delta_bic.unwrap_or(f64::NAN),
-                if a.single_period_rejected {
-                    "rejected"
-                } else {
-                    "not rejected (no second period needed)"
-                }
-            );
-        }
-        None => outln!("no two-period fit could be made"),
-    }
-    if report.verdict == tumble::analysis::Verdict::CannotAnswer {
-        outln!("verdict: the data cannot answer (see the notes)");
-    }
-    if report.single_period_rejected {
-        for r in report.readings_ranked.iter().filter(|r| r.refined).take(3) {
-            outln!(
-                "reading {} (misfit {:.1}): {}",
-                r.rank,
-                r.score,
-                r.reading.description
-            );
-        }
-        if report.indistinguishable_readings > 1 {
-            outln!(
-                "{} readings are within {} of the best misfit: the data do not tell them apart",
-                report.indistinguishable_readings,
-                tumble::analysis::INDISTINGUISHABLE_DCHI2
-            );
-        }
-    }
 }

@@ -5,11 +5,11 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use anyhow::Result;
-use tumble::analysis::Study;
 use tumble::analysis::summary::Summary;
-use tumble::fitting::{Fit, FitData};
+use tumble::analysis::{Report, Study};
+use tumble::fitting::{Analysis, Fit, FitData};
 
-use crate::analyze_cmd::{Loaded, pretty_json};
+use crate::analyze_cmd::Loaded;
 use crate::csvio::{csv_text, write_atomic};
 use crate::html::escape;
 use crate::plot::{self, Panel, Series};
@@ -28,8 +28,32 @@ fn finite(x: f64) -> f64 {
     if x.is_finite() { x } else { f64::NAN }
 }
 
-/// The tables (data_fit, spectrum, periodogram, candidates), interpretations.json and the plots.
+/// Pretty JSON through a `serde_json::Value`, whose objects sort their keys: the order of the
+/// schema at every level, flattened readings included.
+fn pretty_json<T: serde::Serialize + ?Sized>(v: &T) -> Result<String> {
+    Ok(serde_json::to_string_pretty(&serde_json::to_value(v)?)?)
+}
+
+/// Every file of `analyze`: summary.json (whose text is returned), peaks.json, report.html and
+/// [`write_tables_and_plots`].
 pub(crate) fn write_outputs(
+    loaded: &Loaded,
+    study: &Study,
+    out: &dyn Fn(&str) -> PathBuf,
+) -> Result<String> {
+    write_tables_and_plots(loaded, study, out)?;
+    write_atomic(
+        &out("peaks.json"),
+        pretty_json(&study.summary.spectrum_peaks_per_hour)?.as_bytes(),
+    )?;
+    let text = pretty_json(&study.summary)?;
+    write_atomic(&out("summary.json"), text.as_bytes())?;
+    write_atomic(&out("report.html"), report_html(loaded, study).as_bytes())?;
+    Ok(text)
+}
+
+/// The tables (data_fit, spectrum, periodogram, candidates), interpretations.json and the plots.
+fn write_tables_and_plots(
     loaded: &Loaded,
     study: &Study,
     out: &dyn Fn(&str) -> PathBuf,
@@ -285,7 +309,7 @@ fn folded_panels(fit: &Fit, data: &FitData, corrected: &[f64]) -> Vec<FoldedPane
 }
 
 /// `report.html`.
-pub(crate) fn report_html(loaded: &Loaded, study: &Study) -> String {
+fn report_html(loaded: &Loaded, study: &Study) -> String {
     let (data, a, readings, peaks) = (
         &study.data,
         &study.report.fit,
@@ -408,7 +432,14 @@ pub(crate) fn report_html(loaded: &Loaded, study: &Study) -> String {
                     finite(n.f2_minus_published_per_hour),
                     finite(n.delta_bic),
                 ),
-                None => ("null".into(), f64::NAN, f64::NAN, f64::NAN, f64::NAN, f64::NAN),
+                None => (
+                    "null".into(),
+                    f64::NAN,
+                    f64::NAN,
+                    f64::NAN,
+                    f64::NAN,
+                    f64::NAN,
+                ),
             };
             let _ = write!(
                 h,
@@ -504,4 +535,57 @@ pub(crate) fn report_html(loaded: &Loaded, study: &Study) -> String {
     }
     h.push_str("</table><h2>Plots</h2><img src=\"folded.svg\" width=\"100%\"><img src=\"spectrum.svg\" width=\"100%\"><img src=\"residuals.svg\" width=\"100%\"></body></html>");
     h
+}
+
+/// The terminal's summary.
+pub(crate) fn print_summary(a: &Analysis, report: &Report) {
+    outln!(
+        "best single period: {:.5} h (order {}, BIC {:.1})",
+        24.0 * a.single.period_days(0),
+        a.single.order,
+        a.single.bic
+    );
+    match &a.two {
+        Some(two) => {
+            outln!(
+                "best two-period fit: f1 = {:.5} +- {:.5} /h, f2 = {:.5} +- {:.5} /h (order {}, BIC {:.1})",
+                per_hour(two.freqs_cpd[0]),
+                per_hour(two.sigma_freqs_cpd[0]),
+                per_hour(two.freqs_cpd[1]),
+                per_hour(two.sigma_freqs_cpd[1]),
+                two.order,
+                two.bic
+            );
+            outln!(
+                "BIC(single) - BIC(two) = {:.1}: single period {}",
+                a.delta_bic.unwrap_or(f64::NAN),
+                if a.single_period_rejected {
+                    "rejected"
+                } else {
+                    "not rejected (no second period needed)"
+                }
+            );
+        }
+        None => outln!("no two-period fit could be made"),
+    }
+    if report.verdict == tumble::analysis::Verdict::CannotAnswer {
+        outln!("verdict: the data cannot answer (see the notes)");
+    }
+    if report.single_period_rejected {
+        for r in report.readings_ranked.iter().filter(|r| r.refined).take(3) {
+            outln!(
+                "reading {} (misfit {:.1}): {}",
+                r.rank,
+                r.score,
+                r.reading.description
+            );
+        }
+        if report.indistinguishable_readings > 1 {
+            outln!(
+                "{} readings are within {} of the best misfit: the data do not tell them apart",
+                report.indistinguishable_readings,
+                tumble::analysis::INDISTINGUISHABLE_DCHI2
+            );
+        }
+    }
 }

@@ -49,7 +49,9 @@ pub enum TimeSeriesError {
     #[error("{blocks} block indices for {points} points")]
     BlockLength { points: usize, blocks: usize },
     /// A point names a block that has no zero-point flag.
-    #[error("block {block} at point {index} (0-based, in input order) is not below the {n_blocks} blocks")]
+    #[error(
+        "block {block} at point {index} (0-based, in input order) is not below the {n_blocks} blocks"
+    )]
     BlockIndex {
         index: usize,
         block: usize,

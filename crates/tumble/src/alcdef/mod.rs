@@ -385,6 +385,15 @@ pub struct Combined {
     pub notes: Vec<String>,
 }
 
+/// Whether `bytes` look like ALCDEF: a `STARTMETADATA` line among the first 200 lines of the
+/// first 64 KiB (a CSV or other table has none).
+pub fn looks_like_alcdef(bytes: &[u8]) -> bool {
+    let head = String::from_utf8_lossy(&bytes[..bytes.len().min(64 * 1024)]);
+    head.lines()
+        .take(200)
+        .any(|l| l.trim().eq_ignore_ascii_case("STARTMETADATA"))
+}
+
 impl Combined {
     /// The combined points as one [`TimeSeries`] (sorted by time, stably), each point in its
     /// block with the block's zero-point flag ([`BlockSummary::fit_offset`]).

@@ -30,7 +30,7 @@
 use serde::Serialize;
 
 use super::{AnalysisError, AnalysisOptions, RankedReading, ReadingModel, Report, Verdict};
-use crate::alcdef::BlockSummary;
+use crate::alcdef::{Alcdef, BlockSummary, Combined};
 use crate::fitting::{self, Analysis, Fit, FitData};
 use crate::interpretation::{BasisReading, InterpretOptions, Reading, interpret_bases};
 use crate::lattice::IBasis;
@@ -40,6 +40,7 @@ use crate::spectra::{
     find_peaks, spectral_window,
 };
 use crate::timeseries::TimeSeries;
+use crate::timeseries::csv::CsvSeries;
 use crate::tolerances::FIT_BIC_STRONG_EVIDENCE;
 
 fn per_hour(f_cpd: f64) -> f64 {
@@ -105,6 +106,66 @@ pub struct Source {
     pub blocks: Vec<InputBlock>,
     /// The reader's notes and warnings.
     pub notes: Vec<String>,
+}
+
+impl Source {
+    /// An ALCDEF file named `name` and its combined blocks: the parser's warnings (as
+    /// `name:line: message`), then the combination's notes.
+    pub fn from_alcdef(name: &str, file: &Alcdef, combined: &Combined) -> Source {
+        let warnings = file
+            .warnings
+            .iter()
+            .map(|w| format!("{name}:{}: {}", w.line, w.message));
+        Source {
+            name: name.to_string(),
+            time_scale: "JD".into(),
+            blocks: combined
+                .blocks
+                .iter()
+                .cloned()
+                .map(InputBlock::Alcdef)
+                .collect(),
+            notes: warnings.chain(combined.notes.iter().cloned()).collect(),
+        }
+    }
+
+    /// A CSV text named `name`: skipped rows and sorting noted, the blocks of its block column
+    /// (or one block, `"all"`, on one zero point).
+    pub fn from_csv(name: &str, csv: &CsvSeries) -> Source {
+        let mut notes = Vec::new();
+        if csv.skipped_rows > 0 {
+            notes.push(format!("skipped {} invalid rows", csv.skipped_rows));
+        }
+        if csv.was_unsorted {
+            notes.push("the file is not in time order; sorted".into());
+        }
+        let s = &csv.series;
+        let blocks = match s.blocks() {
+            Some(of_point) => csv
+                .block_names
+                .iter()
+                .enumerate()
+                .map(|(index, name)| NamedBlock {
+                    fit_offset: s.zero_point_fitted()[index],
+                    index,
+                    n_points: of_point.iter().filter(|&&b| b == index).count(),
+                    name: name.clone(),
+                })
+                .collect(),
+            None => vec![NamedBlock {
+                fit_offset: false,
+                index: 0,
+                n_points: s.len(),
+                name: "all".into(),
+            }],
+        };
+        Source {
+            name: name.to_string(),
+            time_scale: csv.time_format.to_string(),
+            blocks: blocks.into_iter().map(InputBlock::Named).collect(),
+            notes,
+        }
+    }
 }
 
 /// A one- or two-period fit, in hours and cycles/hour.
@@ -479,7 +540,15 @@ pub fn study(
     published.validate()?;
     let data = FitData::from_series(series)?;
     let report = super::analyze(&data, opts, progress)?;
-    summarize(series, data, report, source, opts, published, clean_progress)
+    summarize(
+        series,
+        data,
+        report,
+        source,
+        opts,
+        published,
+        clean_progress,
+    )
 }
 
 /// Everything after [`analyze`]: the readings, the spectra on the adopted zero points, the

@@ -151,7 +151,9 @@ impl From<TimeSeriesError> for FitError {
                 points: 0,
                 parameters: 2,
             },
-            TimeSeriesError::TooShort { actual, minimum, .. } => FitError::TooFewPoints {
+            TimeSeriesError::TooShort {
+                actual, minimum, ..
+            } => FitError::TooFewPoints {
                 points: actual,
                 parameters: minimum,
             },

@@ -219,8 +219,11 @@ pub fn parse(text: &str, opts: &CsvOptions) -> Result<CsvSeries, CsvError> {
                 .hint(CsvHint::NameTimeColumn)
         })?;
     let m_col = find_col(&headers, &opts.mag_col, &MAG_NAMES, "magnitude")?.ok_or_else(|| {
-        CsvError::new(header_line, format!("no magnitude column among {headers:?}"))
-            .hint(CsvHint::NameMagColumn)
+        CsvError::new(
+            header_line,
+            format!("no magnitude column among {headers:?}"),
+        )
+        .hint(CsvHint::NameMagColumn)
     })?;
     let e_col = if opts.ignore_errors {
         None
@@ -298,10 +301,7 @@ pub fn parse(text: &str, opts: &CsvOptions) -> Result<CsvSeries, CsvError> {
             let v: f64 = raw.parse().map_err(|_| {
                 CsvError::new(
                     lineno,
-                    format!(
-                        "column {:?} ({what}): {raw:?} is not a number",
-                        headers[c]
-                    ),
+                    format!("column {:?} ({what}): {raw:?} is not a number", headers[c]),
                 )
             })?;
             Ok(v.is_finite().then_some(v))
