@@ -95,6 +95,16 @@ pub struct Lightcurve {
     pub phase_rad: Vec<f64>,
 }
 
+impl Lightcurve {
+    /// The magnitudes as a [`TimeSeries`](crate::timeseries::TimeSeries) (no errors, one
+    /// block): the input of the spectra and fits.
+    pub fn to_series(
+        &self,
+    ) -> Result<crate::timeseries::TimeSeries, crate::timeseries::TimeSeriesError> {
+        crate::timeseries::TimeSeries::new(self.time_days.clone(), self.mag.clone(), None)
+    }
+}
+
 /// What is rendered.
 #[derive(Debug, Clone, Copy)]
 pub struct Scene<'a> {

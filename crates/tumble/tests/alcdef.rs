@@ -2095,3 +2095,60 @@ fn a_file_cut_short_is_warned_of() {
     let none = whole.replace("ENDDATA\n", "");
     assert!(ok(&none).warnings.is_empty(), "{:#?}", ok(&none).warnings);
 }
+
+// ---------------------------------------------------------------------------------------------
+// The combined blocks as one time series
+// ---------------------------------------------------------------------------------------------
+
+/// `Combined::to_series`: a second block observed before the first comes first in the sorted
+/// series, every point keeps its own block (by its magnitude, which is unique here), and the
+/// zero-point flags are the ones asked for (all fitted, or all fixed).
+#[test]
+fn combined_blocks_become_one_sorted_series_with_their_blocks() {
+    let early = [
+        "DATA=2451909.50000|+16.100|+0.030|1.10",
+        "DATA=2451909.51000|+16.200|+0.031|1.11",
+        "DATA=2451909.52000|+16.300|+0.032|1.12",
+    ];
+    let text = block(&[], DATA) + &block(&["SESSIONDATE=2000-12-31"], &early);
+    let file = ok(&text);
+    for (zero_point, fitted) in [(ZeroPoint::Fit, true), (ZeroPoint::Fixed, false)] {
+        let opts = CombineOptions {
+            zero_point,
+            ..CombineOptions::default()
+        };
+        let c = combine(&file, &opts).unwrap();
+        let s = c.to_series().unwrap();
+        // JDs as written (no LTCDAYS in the fixture), in time order: the second block's three,
+        // then the first block's two.
+        let want_t = [
+            2451909.5,
+            2451909.51,
+            2451909.52,
+            2451910.625,
+            2451910.62847,
+        ];
+        assert_eq!(s.t_days(), &want_t[..]);
+        assert_eq!(s.mag(), &[16.1, 16.2, 16.3, 17.812, 17.905][..]);
+        assert_eq!(s.mag_err(), Some(&[0.03, 0.031, 0.032, 0.021, 0.022][..]));
+        assert_eq!(s.blocks(), Some(&[1, 1, 1, 0, 0][..]));
+        assert_eq!(s.zero_point_fitted(), &[fitted, fitted][..]);
+        assert_eq!(s.input_order(), &[2, 3, 4, 0, 1][..]);
+    }
+}
+
+/// `looks_like_alcdef`: a STARTMETADATA line (any case, blanks around it) makes a file ALCDEF;
+/// a CSV, or the word inside another line, does not.
+#[test]
+fn alcdef_is_told_from_csv_by_its_startmetadata_line() {
+    assert!(tumble::alcdef::looks_like_alcdef(
+        block(&[], DATA).as_bytes()
+    ));
+    assert!(tumble::alcdef::looks_like_alcdef(
+        b"# note\n  startmetadata \r\n"
+    ));
+    assert!(!tumble::alcdef::looks_like_alcdef(
+        b"time_days,mag\n0.1,12.0\n# STARTMETADATA is a word here\n"
+    ));
+    assert!(!tumble::alcdef::looks_like_alcdef(b""));
+}

@@ -227,10 +227,17 @@ impl FitData {
     /// ([`TimeSeries::with_blocks`]) when it has them.
     pub fn from_series(series: &TimeSeries) -> Result<FitData, FitError> {
         let data = FitData::new(series.t_days(), series.mag(), series.mag_err())?;
-        match series.blocks() {
-            Some(blocks) => data.with_groups(blocks, series.zero_point_fitted()),
-            None => Ok(data),
-        }
+        // One block is grouped too: `with_groups` centres again, and the magnitudes it holds
+        // then agree to the last bit with those of data given with blocks.
+        let one_block;
+        let blocks = match series.blocks() {
+            Some(blocks) => blocks,
+            None => {
+                one_block = vec![0; series.len()];
+                &one_block
+            }
+        };
+        data.with_groups(blocks, series.zero_point_fitted())
     }
 
     /// Assign each point to a block (`group[n] < fit_offset.len()`); blocks with
