@@ -4,7 +4,10 @@
 //! them), [`crate::lattice`] (the lattice of the significant terms and its bases) and
 //! [`crate::interpretation`] (which bases can be `(f_phi, f_psi)` of a torque-free ellipsoid), and
 //! ranks the readings. Front ends (the CLI's `analyze`, the injection-recovery harness of
-//! [`crate::recovery`]) call [`analyze`] and present its [`Report`].
+//! [`crate::recovery`]) call [`analyze`] and present its [`Report`]; [`study`] (or [`analyze`]
+//! then [`summarize`]) adds the spectra on the adopted zero points, the readings of every
+//! competing lattice and the published comparison, as the serialisable [`Summary`]
+//! ([`summary`]).
 //!
 //! # Readings from the lattice
 //!
