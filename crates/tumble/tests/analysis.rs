@@ -213,12 +213,12 @@ mod series_input {
     #[test]
     fn csv_text_with_quotes_comments_and_blocks() {
         let text = "\u{feff}# made by hand\n\
-                    MJD_UTC , Mag, mag_err, \"night, site\"\n\
+                    MJD_UTC , Mag, mag_err,\"night, site\"\n\
                     \n\
-                    58051.5, 22.0, 0.10, \"b, \"\"west\"\"\"\n\
+                    58051.5, 22.0, 0.10,\"b, \"\"west\"\"\"\n\
                     \x20 # an indented comment\n\
                     58051.25, 22.5, 0.20, a\n\
-                    58051.75, 21.5, 0.30, \"b, \"\"west\"\"\"\n";
+                    58051.75, 21.5, 0.30,\"b, \"\"west\"\"\"\n";
         let opts = CsvOptions {
             block_col: Some("NIGHT, SITE".into()),
             blocks_zero_point_fitted: true,
@@ -238,6 +238,10 @@ mod series_input {
         assert_eq!(s.mag_err(), Some(&[0.2, 0.1, 0.3][..]));
         assert_eq!(s.blocks(), Some(&[1, 0, 0][..]));
         assert_eq!(s.zero_point_fitted(), &[true, true][..]);
+        // RFC 4180: a quote only opens a quoted field at its start, so after a blank it is a
+        // character like any other and the comma inside splits the field.
+        let r = parse("t,mag, \"x, y\"\n1,2, \"a, b\"\n", &CsvOptions::default()).unwrap();
+        assert_eq!(r.headers, ["t", "mag", "\"x", "y\""]);
     }
 
     /// Every error names its line (0: the text as a whole) and the column; what a front end can
@@ -433,8 +437,12 @@ mod summary {
         let p = sm.published.unwrap().single.unwrap();
         assert_eq!(p.published_period_hours, PERIOD_HOURS);
         assert!(rel(p.difference_hours, sm.single_period_hours - PERIOD_HOURS) < UNIT_REL_TOL);
-        // The best fit is the least-squares minimum: held at the true period it is no better.
-        assert!(p.bic_at_published_minus_best > -1e-6, "{p:?}");
+        // The best fit is the least-squares minimum at its order, so held at the true period its
+        // chi-square is no smaller; the held fit has one parameter fewer (the frequency is
+        // given), which the BIC rewards by ln n.
+        let ln_n = (sm.n_points as f64).ln();
+        assert!(p.bic_at_published_minus_best > -ln_n - 1e-6, "{p:?}");
+        assert!(p.bic_at_published_minus_best < 0.0, "{p:?}");
         // The pair is reported in increasing order, whatever the order given.
         let q = sm.published.unwrap().pair.unwrap();
         assert_eq!(

@@ -3,9 +3,10 @@
 //! The text is handed in (the library reads no files): `#` lines (after leading blanks) are
 //! comments and blank lines are skipped, both keeping the line numbers of the messages; a UTF-8
 //! byte-order mark before the header (spreadsheets write one) is dropped. Each remaining line is
-//! one record, split by the `csv` crate (double quotes protect commas, `""` is a literal quote,
-//! fields are trimmed); rows may have any number of fields, a missing needed field is an error
-//! that names the line and the column.
+//! one record, split by the `csv` crate as RFC 4180 has it (a double quote at the start of a field
+//! protects its commas, `""` inside is a literal quote; a quote elsewhere, even after blanks, is an
+//! ordinary character), the fields then trimmed; rows may have any number of fields, and a missing
+//! needed field is an error that names the line and the column.
 //!
 //! Columns are found by name, case-insensitively: the time (`t_days`, `time_days`, `time`, `t`,
 //! `jd`, `mjd`, `bjd`, `hjd`, else a header starting `jd_`, `mjd_`, `bjd_`, `hjd_` or `time_`),
