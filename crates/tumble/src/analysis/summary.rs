@@ -1,4 +1,4 @@
-//! The whole analysis of a series as one serialisable summary: the blind analysis ([`analyze`]),
+//! The whole analysis of a series as one serialisable summary: the blind analysis ([`analyze`](super::analyze)),
 //! the readings of the best lattice and of every competing one, the spectra of the data on the
 //! adopted zero points, and the comparison with published values.
 //!
@@ -527,7 +527,7 @@ fn readings_of_lattice(
     )?)
 }
 
-/// The analysis of `series` (module docs): [`analyze`] with `progress`, then
+/// The analysis of `series` (module docs): [`analyze`](super::analyze) with `progress`, then
 /// [`summarize`] with `clean_progress`.
 pub fn study(
     series: &TimeSeries,
@@ -551,7 +551,7 @@ pub fn study(
     )
 }
 
-/// Everything after [`analyze`]: the readings, the spectra on the adopted zero points, the
+/// Everything after [`analyze`](super::analyze): the readings, the spectra on the adopted zero points, the
 /// published comparison and the [`Summary`]. `data` is the fit data of `series` on which `report`
 /// was made ([`FitData::from_series`]); the magnitude errors are the series'.
 pub fn summarize(
