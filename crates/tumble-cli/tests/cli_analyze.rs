@@ -345,3 +345,100 @@ fn alcdef_warnings_reach_the_terminal() {
         j["notes"]
     );
 }
+
+/// Every object's keys in a JSON text, in the order written, one list per object.
+fn keys_per_object(json: &str) -> Vec<Vec<String>> {
+    let chars: Vec<char> = json.chars().collect();
+    let (mut stack, mut done): (Vec<Option<Vec<String>>>, Vec<Vec<String>>) = (vec![], vec![]);
+    let (mut i, mut cur) = (0, String::new());
+    while i < chars.len() {
+        match chars[i] {
+            '"' => {
+                cur.clear();
+                i += 1;
+                while chars[i] != '"' {
+                    if chars[i] == '\\' {
+                        i += 1;
+                    }
+                    cur.push(chars[i]);
+                    i += 1;
+                }
+                // A key: a string followed by a colon (after blanks) inside an object.
+                let mut j = i + 1;
+                while chars.get(j).is_some_and(|c| c.is_whitespace()) {
+                    j += 1;
+                }
+                if chars.get(j) == Some(&':')
+                    && let Some(Some(keys)) = stack.last_mut()
+                {
+                    keys.push(cur.clone());
+                }
+            }
+            '{' => stack.push(Some(Vec::new())),
+            '[' => stack.push(None),
+            '}' | ']' => {
+                if let Some(Some(keys)) = stack.pop() {
+                    done.push(keys);
+                }
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    done
+}
+
+/// The summary's text: the same bytes on stdout (`--json`) and in summary.json, every object's
+/// keys in sorted order (the schema's order, the derived structs' field order), and block names
+/// of a quoted CSV column (commas, doubled quotes) as written.
+#[test]
+fn summary_json_has_sorted_keys_and_quoted_block_names() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut text = String::from("jd,mag,mag_err,site\n");
+    for n in 0..2 {
+        for i in 0..50 {
+            let t = 2_451_000.5 + n as f64 + 0.25 * f64::from(i) / 50.0;
+            let ph = std::f64::consts::TAU * t / 0.3;
+            let m = 15.0 + 0.3 * n as f64 + 0.2 * (2.0 * ph).cos();
+            let site = ["\"La Silla, \"\"2.2m\"\"\"", "Mauna Kea"][n];
+            text.push_str(&format!("{t:.6},{m:.6},0.01,{site}\n"));
+        }
+    }
+    let csv = dir.path().join("sites.csv");
+    fs::write(&csv, text).unwrap();
+    let out = dir.path().join("a");
+    let o = tumble()
+        .arg("analyze")
+        .arg(&csv)
+        .arg("--out")
+        .arg(&out)
+        .args(["--json", "--block-col", "site"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let written = fs::read_to_string(out.join("summary.json")).unwrap();
+    let printed = String::from_utf8(o.stdout).unwrap();
+    assert_eq!(printed.trim_end(), written);
+    let objects = keys_per_object(&written);
+    assert!(objects.len() > 10);
+    for keys in &objects {
+        let mut sorted = keys.clone();
+        sorted.sort();
+        assert_eq!(keys, &sorted);
+    }
+    let j: Value = serde_json::from_str(&written).unwrap();
+    let names: Vec<&str> = j["blocks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|b| b["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["La Silla, \"2.2m\"", "Mauna Kea"]);
+    assert!(
+        j["blocks"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|b| b["n_points"] == 50)
+    );
+}
