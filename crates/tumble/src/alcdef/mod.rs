@@ -61,6 +61,8 @@
 mod combine;
 mod parse;
 
+use crate::timeseries::{TimeSeries, TimeSeriesError};
+
 pub use combine::combine;
 pub use parse::{MAX_WARNINGS_PER_KIND, parse, parse_bytes};
 
@@ -381,6 +383,25 @@ pub struct Combined {
     /// What was done, once per kind, naming the blocks; notes starting with `warning:` flag
     /// combinations that may bias the result (mixed time frames, bands or distances).
     pub notes: Vec<String>,
+}
+
+/// Whether `bytes` look like ALCDEF: a `STARTMETADATA` line among the first 200 lines of the
+/// first 64 KiB (a CSV or other table has none).
+pub fn looks_like_alcdef(bytes: &[u8]) -> bool {
+    let head = String::from_utf8_lossy(&bytes[..bytes.len().min(64 * 1024)]);
+    head.lines()
+        .take(200)
+        .any(|l| l.trim().eq_ignore_ascii_case("STARTMETADATA"))
+}
+
+impl Combined {
+    /// The combined points as one [`TimeSeries`] (sorted by time, stably), each point in its
+    /// block with the block's zero-point flag ([`BlockSummary::fit_offset`]).
+    pub fn to_series(&self) -> Result<TimeSeries, TimeSeriesError> {
+        let zero_point_fitted: Vec<bool> = self.blocks.iter().map(|b| b.fit_offset).collect();
+        TimeSeries::new(self.t_jd.clone(), self.mag.clone(), self.mag_err.clone())?
+            .with_blocks(&self.block, &zero_point_fitted)
+    }
 }
 
 /// What [`combine`] did to one block.

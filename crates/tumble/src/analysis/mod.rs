@@ -4,7 +4,10 @@
 //! them), [`crate::lattice`] (the lattice of the significant terms and its bases) and
 //! [`crate::interpretation`] (which bases can be `(f_phi, f_psi)` of a torque-free ellipsoid), and
 //! ranks the readings. Front ends (the CLI's `analyze`, the injection-recovery harness of
-//! [`crate::recovery`]) call [`analyze`] and present its [`Report`].
+//! [`crate::recovery`]) call [`analyze`] and present its [`Report`]; [`study`] (or [`analyze`]
+//! then [`summarize`]) adds the spectra on the adopted zero points, the readings of every
+//! competing lattice and the published comparison, as the serialisable [`Summary`]
+//! ([`summary`]).
 //!
 //! # Readings from the lattice
 //!
@@ -18,6 +21,9 @@
 //! mode, `P_phi_L` and `P_psi` agree (to [`SAME_READING_REL`]), and are merged.
 
 mod rank;
+pub mod summary;
+
+pub use summary::{Published, Source, Study, Summary, study, summarize};
 
 pub use rank::{
     CommonLines, HALF_LINE_SNR, INDISTINGUISHABLE_DCHI2, MisfitDetail, RankOptions,
@@ -68,6 +74,10 @@ pub enum AnalysisError {
     Fit(#[from] FitError),
     #[error(transparent)]
     Interpret(#[from] InterpretError),
+    #[error(transparent)]
+    Spectra(#[from] crate::spectra::SpectraError),
+    #[error(transparent)]
+    Series(#[from] crate::timeseries::TimeSeriesError),
     #[error("invalid analysis option {name} = {value}: {reason}")]
     InvalidOption {
         name: &'static str,
