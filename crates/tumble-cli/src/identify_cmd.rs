@@ -4,10 +4,11 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result, anyhow, bail};
 use clap::Args;
-use serde_json::{Value, json};
+use serde_json::Value;
 use tumble::dynamics::Mode;
 use tumble::signatures::{
     BaseFrequencies, Identification, IdentifyOptions, ellipsoid_forbids, identify_flagged,
+    peak_reports,
 };
 use tumble::spectra::{Alias, AliasKind};
 
@@ -87,7 +88,6 @@ pub fn run_identify(args: &IdentifyArgs) -> Result<()> {
         .as_deref()
         .map(|m| m.parse::<Mode>().context("--mode"))
         .transpose()?;
-    let forbidden = |n_l: i32, m_l: i32| mode.map(|m| ellipsoid_forbids(m, n_l, m_l));
     let p_psi = positive("--p-psi-days", args.p_psi_days)?;
     let f_phi_l = match (args.p_phi_l_days, args.p_phi_s_days) {
         (Some(p), None) => 1.0 / positive("--p-phi-l-days", p)?,
@@ -118,22 +118,8 @@ pub fn run_identify(args: &IdentifyArgs) -> Result<()> {
     }
     let ids = identify_flagged(&peaks, &base, &IdentifyOptions::for_resolution(resolution))?;
     if args.json {
-        let out: Vec<Value> = ids
-            .iter()
-            .map(|p| {
-                let ident = match &p.identification {
-                    Identification::Named(c) => json!({"kind": "named", "n_l": c.n_l, "m_l": c.m_l, "n_s": c.n_s, "m_s": c.m_s,
-                        "label": c.label.map(|l| format!("{l:?}")), "signature_l": c.description_l, "signature_s": c.description_s,
-                        "forbidden_by_ellipsoid": forbidden(c.n_l, c.m_l)}),
-                    Identification::Ambiguous(cs) => json!({"kind": "ambiguous", "candidates": cs.iter().map(|c| json!({
-                        "n_l": c.n_l, "m_l": c.m_l, "signature_l": c.description_l, "signature_s": c.description_s})).collect::<Vec<_>>()}),
-                    Identification::Unexplained => json!({"kind": "unexplained"}),
-                    Identification::Alias(a) => json!({"kind": "alias", "alias_of": a.parent_freq_cpd,
-                        "alias_kind": serde_json::to_value(a.kind).unwrap_or_default()}),
-                };
-                json!({"freq_cpd": p.freq_cpd, "power": p.power, "relative_power": p.relative_power, "misfit_cpd": p.misfit_cpd, "identification": ident})
-            })
-            .collect();
+        // Through a `Value`, whose maps sort their keys: the order `json!` always wrote.
+        let out = serde_json::to_value(peak_reports(&ids, mode))?;
         outln!("{}", serde_json::to_string_pretty(&out)?);
         return Ok(());
     }
@@ -156,7 +142,7 @@ pub fn run_identify(args: &IdentifyArgs) -> Result<()> {
         let (label, l, s) = match &p.identification {
             Identification::Named(c) => (
                 c.label.map(|l| format!("{l:?}")).unwrap_or_default(),
-                match (forbidden(c.n_l, c.m_l), mode) {
+                match (mode.map(|m| ellipsoid_forbids(m, c.n_l, c.m_l)), mode) {
                     (Some(true), Some(m)) => format!("{} (forbidden in {m})", c.description_l),
                     _ => c.description_l.clone(),
                 },

@@ -348,6 +348,92 @@ pub struct IdentifiedPeak {
     pub misfit_cpd: Option<f64>,
 }
 
+/// An identified peak as front ends write it (`tumble identify --json`): the identification
+/// flattened into a `kind`-tagged object, the label as its letter, and whether a triaxial
+/// ellipsoid in the given mode forbids the named combination (`None` without a mode).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct PeakReport {
+    pub freq_cpd: f64,
+    pub power: f64,
+    pub relative_power: f64,
+    pub misfit_cpd: Option<f64>,
+    pub identification: IdentificationReport,
+}
+
+/// [`Identification`] as written by [`PeakReport`].
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
+pub enum IdentificationReport {
+    Named {
+        n_l: i32,
+        m_l: i32,
+        n_s: i32,
+        m_s: i32,
+        label: Option<String>,
+        signature_l: String,
+        signature_s: String,
+        forbidden_by_ellipsoid: Option<bool>,
+    },
+    Ambiguous {
+        candidates: Vec<CandidateReport>,
+    },
+    Unexplained,
+    Alias {
+        alias_of: f64,
+        alias_kind: crate::spectra::AliasKind,
+    },
+}
+
+/// One candidate of an ambiguous peak.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct CandidateReport {
+    pub n_l: i32,
+    pub m_l: i32,
+    pub signature_l: String,
+    pub signature_s: String,
+}
+
+/// The reports of identified peaks; `mode` decides `forbidden_by_ellipsoid`.
+pub fn peak_reports(peaks: &[IdentifiedPeak], mode: Option<Mode>) -> Vec<PeakReport> {
+    peaks
+        .iter()
+        .map(|p| PeakReport {
+            freq_cpd: p.freq_cpd,
+            power: p.power,
+            relative_power: p.relative_power,
+            misfit_cpd: p.misfit_cpd,
+            identification: match &p.identification {
+                Identification::Named(c) => IdentificationReport::Named {
+                    n_l: c.n_l,
+                    m_l: c.m_l,
+                    n_s: c.n_s,
+                    m_s: c.m_s,
+                    label: c.label.map(|l| l.to_string()),
+                    signature_l: c.description_l.clone(),
+                    signature_s: c.description_s.clone(),
+                    forbidden_by_ellipsoid: mode.map(|m| ellipsoid_forbids(m, c.n_l, c.m_l)),
+                },
+                Identification::Ambiguous(cs) => IdentificationReport::Ambiguous {
+                    candidates: cs
+                        .iter()
+                        .map(|c| CandidateReport {
+                            n_l: c.n_l,
+                            m_l: c.m_l,
+                            signature_l: c.description_l.clone(),
+                            signature_s: c.description_s.clone(),
+                        })
+                        .collect(),
+                },
+                Identification::Unexplained => IdentificationReport::Unexplained,
+                Identification::Alias(a) => IdentificationReport::Alias {
+                    alias_of: a.parent_freq_cpd,
+                    alias_kind: a.kind,
+                },
+            },
+        })
+        .collect()
+}
+
 /// `"n/P_phi_X + m/P_psi"` with zero terms dropped and the sign of m written as the operator.
 fn describe(n: i32, m: i32, phi: &str) -> String {
     match (n, m) {

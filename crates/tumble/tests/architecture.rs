@@ -120,7 +120,12 @@ fn actual() -> BTreeMap<String, BTreeSet<String>> {
     rust_files(&src, &mut files);
     for file in files {
         let rel = file.strip_prefix(&src).unwrap();
-        let first = rel.components().next().unwrap().as_os_str().to_string_lossy();
+        let first = rel
+            .components()
+            .next()
+            .unwrap()
+            .as_os_str()
+            .to_string_lossy();
         let module = first.trim_end_matches(".rs").to_string();
         if module == "lib" {
             continue;
@@ -167,7 +172,9 @@ fn every_module_uses_only_what_architecture_md_allows() {
     }
     for module in rules.keys() {
         if !uses.contains_key(module) {
-            problems.push(format!("ARCHITECTURE.md has a row for {module}, not in src/"));
+            problems.push(format!(
+                "ARCHITECTURE.md has a row for {module}, not in src/"
+            ));
         }
     }
     for (module, ok) in &rules {
