@@ -36,6 +36,7 @@ pub mod rendering;
 pub mod scattering;
 pub mod shapes;
 pub mod signatures;
+pub mod simd;
 pub mod spectra;
 pub mod timeseries;
 pub mod tolerances;

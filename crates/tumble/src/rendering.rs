@@ -20,8 +20,8 @@
 //! **Paths.** [`RenderPath::Exact`] evaluates the law facet by facet in f64 in facet order (the
 //! reference). [`RenderPath::Fast`] lays the facets out as arrays (normals, areas), specialises
 //! the Lambert and Lommel-Seeliger sums into lane-parallel loops that the compiler vectorises
-//! (AVX-512 or AVX2 with FMA where the CPU has them, detected at run time), and runs times in
-//! parallel. For Hapke at a constant phase angle of at least [`TABLE_MIN_PHASE_RAD`] the fast path
+//! (for the instruction set of [`crate::simd::isa`]: AVX-512 or AVX2 with FMA where the CPU has
+//! them), and runs times in parallel. For Hapke at a constant phase angle of at least [`TABLE_MIN_PHASE_RAD`] the fast path
 //! tabulates `g = r/mu0` on a [`TABLE_SIZE`]^2 grid over (mu0, mu) once per run and interpolates it
 //! bilinearly ([`TABULATED_REL_TOL`] bounds the flux error against the exact path, measured in
 //! `tests/rendering_lightcurves.rs`); with a time-varying or smaller phase angle it takes the exact
@@ -308,40 +308,20 @@ fn lane_sum(
     })
 }
 
-/// Define `$name`, which runs the `#[inline(always)]` kernel `$kernel` compiled for AVX-512F+FMA
-/// or AVX2+FMA when the CPU has them (detected at run time), else for the baseline target. The
-/// kernels use `mul_add` explicitly and a fixed summation order, so every variant gives the same
-/// bits.
-macro_rules! simd_dispatch {
-    ($name:ident => $kernel:ident ($($arg:ident : $ty:ty),*) -> $ret:ty) => {
-        fn $name($($arg: $ty),*) -> $ret {
-            #[cfg(target_arch = "x86_64")]
-            {
-                #[target_feature(enable = "avx512f,fma")]
-                unsafe fn avx512($($arg: $ty),*) -> $ret {
-                    $kernel($($arg),*)
-                }
-                #[target_feature(enable = "avx2,fma")]
-                unsafe fn avx2($($arg: $ty),*) -> $ret {
-                    $kernel($($arg),*)
-                }
-                if std::arch::is_x86_feature_detected!("avx512f") && std::arch::is_x86_feature_detected!("fma") {
-                    // SAFETY: the CPU has AVX-512F and FMA (checked just above); the kernel does
-                    // arithmetic and bounds-checked loads only.
-                    return unsafe { avx512($($arg),*) };
-                }
-                if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
-                    // SAFETY: as above, for AVX2 and FMA.
-                    return unsafe { avx2($($arg),*) };
-                }
-            }
-            $kernel($($arg),*)
-        }
-    };
-}
-
-simd_dispatch!(table_kernel => table_sum(fa: &FacetArrays, table: &ReflectanceTable, s: [f64; 3], o: [f64; 3]) -> f64);
-simd_dispatch!(kernel_sum => lane_sum(fa: &FacetArrays, s: &[[f64; 3]; TIME_BLOCK], o: &[[f64; 3]; TIME_BLOCK], ls: bool) -> [f64; TIME_BLOCK]);
+crate::simd::simd_dispatch!(
+    /// [`table_sum`] on the instruction set of [`crate::simd::isa`].
+    fn table_kernel / table_kernel_on
+        => table_sum(fa: &FacetArrays, table: &ReflectanceTable, s: [f64; 3], o: [f64; 3]) -> f64
+);
+crate::simd::simd_dispatch!(
+    /// [`lane_sum`] on the instruction set of [`crate::simd::isa`].
+    fn kernel_sum / kernel_sum_on => lane_sum(
+        fa: &FacetArrays,
+        s: &[[f64; 3]; TIME_BLOCK],
+        o: &[[f64; 3]; TIME_BLOCK],
+        ls: bool,
+    ) -> [f64; TIME_BLOCK]
+);
 
 fn mat_t_vec(r: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
     [0, 1, 2].map(|j| r[0][j] * v[0] + r[1][j] * v[1] + r[2][j] * v[2])
@@ -581,4 +561,74 @@ pub fn even_times_count(start_days: f64, end_days: f64, step_days: f64) -> Optio
     }
     let n = ((end_days - start_days) / step_days * (1.0 + 4.0 * f64::EPSILON)).floor() + 1.0;
     (n < usize::MAX as f64).then_some(n as usize)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::simd::{Isa, available};
+    use rand::{RngExt, SeedableRng};
+
+    /// Seeded facets (unit normals, a count that is not a multiple of the lanes, so padding is
+    /// exercised) and unit Sun/observer directions.
+    fn facets(rng: &mut rand_pcg::Pcg64, n: usize) -> FacetArrays {
+        let normals: Vec<[f64; 3]> = (0..n).map(|_| unit(rng)).collect();
+        let len = n.div_ceil(LANES) * LANES;
+        let mut fa = FacetArrays {
+            nx: vec![0.0; len],
+            ny: vec![0.0; len],
+            nz: vec![0.0; len],
+            area: vec![0.0; len],
+        };
+        for (k, v) in normals.iter().enumerate() {
+            (fa.nx[k], fa.ny[k], fa.nz[k]) = (v[0], v[1], v[2]);
+            fa.area[k] = 0.1 + rng.random::<f64>();
+        }
+        fa
+    }
+
+    fn unit(rng: &mut rand_pcg::Pcg64) -> [f64; 3] {
+        let v: [f64; 3] = std::array::from_fn(|_| 2.0 * rng.random::<f64>() - 1.0);
+        let r = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt().max(1e-3);
+        v.map(|x| x / r)
+    }
+
+    /// Every variant of both rendering kernels this CPU runs returns the scalar variant's bits
+    /// (the promise of `crate::simd`), on seeded facets and directions.
+    #[test]
+    fn every_isa_gives_the_scalar_bits() {
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(12);
+        let fa = facets(&mut rng, 1001);
+        let n = 33;
+        let table = ReflectanceTable {
+            n,
+            scale: (n - 1) as f64,
+            g: (0..n * n).map(|_| rng.random::<f64>()).collect(),
+        };
+        let isas = available();
+        for trial in 0..20 {
+            let s: [[f64; 3]; TIME_BLOCK] = std::array::from_fn(|_| unit(&mut rng));
+            let o: [[f64; 3]; TIME_BLOCK] = std::array::from_fn(|_| unit(&mut rng));
+            for ls in [false, true] {
+                // SAFETY: `available` lists only sets this CPU supports.
+                let reference = unsafe { kernel_sum_on(Isa::Scalar, &fa, &s, &o, ls) };
+                for &isa in &isas {
+                    let got = unsafe { kernel_sum_on(isa, &fa, &s, &o, ls) };
+                    assert_eq!(
+                        got.map(f64::to_bits),
+                        reference.map(f64::to_bits),
+                        "lane_sum on {isa}, trial {trial}, ls {ls}"
+                    );
+                }
+            }
+            // SAFETY: as above.
+            let reference = unsafe { table_kernel_on(Isa::Scalar, &fa, &table, s[0], o[0]) };
+            assert!(reference > 0.0);
+            for &isa in &isas {
+                let got = unsafe { table_kernel_on(isa, &fa, &table, s[0], o[0]) };
+                assert_eq!(got.to_bits(), reference.to_bits(), "table_sum on {isa}");
+            }
+        }
+        println!("rendering kernels: {} sets compared", isas.len());
+    }
 }

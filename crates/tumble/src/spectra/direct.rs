@@ -18,6 +18,7 @@ use num_complex::Complex64;
 use rayon::prelude::*;
 
 use super::{FreqGrid, SpectraError, nufft};
+use crate::simd::{self, Isa};
 use crate::timeseries::TimeSeries;
 
 /// Frequencies between exact re-seeds of the phasor recurrence (and the unit of parallel work).
@@ -262,10 +263,15 @@ pub(crate) fn sin_cos_turns(x_turns: f64) -> (f64, f64) {
 /// lane-wide partial sums per frequency (no horizontal reduction in the hot loop, so it vectorises
 /// without reassociation), reduced once per block.
 pub(crate) fn direct_sum(tau: &[f64], q: &[f64], grid: &FreqGrid) -> Vec<Complex64> {
-    direct_sum_with(tau, q, grid, select_kernel())
+    // SAFETY: `simd::isa()` returns only instruction sets this CPU supports.
+    unsafe { direct_sum_with(tau, q, grid, simd::isa()) }
 }
 
-fn direct_sum_with(tau: &[f64], q: &[f64], grid: &FreqGrid, kernel: Kernel) -> Vec<Complex64> {
+/// [`direct_sum`] with the kernels compiled for `isa`.
+///
+/// # Safety
+/// The CPU must support `isa` (any set from [`simd::isa`] or [`simd::available`]).
+unsafe fn direct_sum_with(tau: &[f64], q: &[f64], grid: &FreqGrid, isa: Isa) -> Vec<Complex64> {
     debug_assert_eq!(tau.len(), q.len());
     let (tau_p, q_p) = (padded(tau), padded(q));
     let steps = steps(&tau_p, grid.df_cpd);
@@ -274,7 +280,8 @@ fn direct_sum_with(tau: &[f64], q: &[f64], grid: &FreqGrid, kernel: Kernel) -> V
         .enumerate()
         .for_each(|(b, block)| {
             let f_start = grid.freq_cpd(b * SEED_EVERY);
-            single_block(&tau_p, &q_p, &steps, f_start, block, kernel)
+            // SAFETY: the caller guarantees `isa`.
+            unsafe { single_block(&tau_p, &q_p, &steps, f_start, block, isa) }
         });
     out
 }
@@ -316,19 +323,23 @@ fn seeds(tau_p: &[f64], q_p: &[f64], g: usize, f_cpd: f64) -> Phasors {
 }
 
 /// One block of frequencies from `f_start`, all groups of points.
-fn single_block(
+///
+/// # Safety
+/// The CPU must support `isa`.
+unsafe fn single_block(
     tau_p: &[f64],
     q_p: &[f64],
     steps: &[Phasors],
     f_start: f64,
     block: &mut [Complex64],
-    kernel: Kernel,
+    isa: Isa,
 ) {
     let mut part_re = vec![[0.0; LANES]; block.len()];
     let mut part_im = vec![[0.0; LANES]; block.len()];
     for (g, step) in steps.iter().enumerate() {
         let c = seeds(tau_p, q_p, g, f_start);
-        kernel(&c, step, &mut part_re, &mut part_im);
+        // SAFETY: the caller guarantees `isa`.
+        unsafe { sweep_on(isa, &c, step, &mut part_re, &mut part_im) };
     }
     for ((o, pr), pi) in block.iter_mut().zip(&part_re).zip(&part_im) {
         *o = Complex64::new(pr.iter().sum(), pi.iter().sum());
@@ -345,18 +356,21 @@ pub(crate) fn dirty_and_window_direct(
     grid: &FreqGrid,
     n_dirty: usize,
 ) -> (Vec<Complex64>, Vec<Complex64>) {
-    let (k, p) = (select_kernel(), select_pair_kernel());
-    direct_pair_with(tau, q, w_const, grid, n_dirty, k, p)
+    // SAFETY: `simd::isa()` returns only instruction sets this CPU supports.
+    unsafe { direct_pair_with(tau, q, w_const, grid, n_dirty, simd::isa()) }
 }
 
-fn direct_pair_with(
+/// [`dirty_and_window_direct`] with the kernels compiled for `isa`.
+///
+/// # Safety
+/// The CPU must support `isa` (any set from [`simd::isa`] or [`simd::available`]).
+unsafe fn direct_pair_with(
     tau: &[f64],
     q: &[f64],
     w_const: f64,
     grid: &FreqGrid,
     n_dirty: usize,
-    kernel: Kernel,
-    pair: PairKernel,
+    isa: Isa,
 ) -> (Vec<Complex64>, Vec<Complex64>) {
     debug_assert!(n_dirty <= grid.n && tau.len() == q.len());
     let (tau_p, q_p) = (padded(tau), padded(q));
@@ -378,7 +392,8 @@ fn direct_pair_with(
         .for_each(|(b, (wb, db))| {
             let f_start = grid.freq_cpd(b * SEED_EVERY);
             let Some(db) = db else {
-                return single_block(&tau_p, &w_p, &steps, f_start, wb, kernel);
+                // SAFETY: the caller guarantees `isa`.
+                return unsafe { single_block(&tau_p, &w_p, &steps, f_start, wb, isa) };
             };
             let mut parts = vec![[[0.0; LANES]; 4]; wb.len()];
             for (g, step) in steps.iter().enumerate() {
@@ -386,7 +401,9 @@ fn direct_pair_with(
                 for (i, &v) in q_p[g * GROUP..(g + 1) * GROUP].iter().enumerate() {
                     y[i / LANES][i % LANES] = v;
                 }
-                pair(&seeds(&tau_p, &ones_p, g, f_start), &y, step, &mut parts);
+                let c = seeds(&tau_p, &ones_p, g, f_start);
+                // SAFETY: the caller guarantees `isa`.
+                unsafe { pair_sweep_on(isa, &c, &y, step, &mut parts) };
             }
             for ((d, w), p) in db.iter_mut().zip(wb.iter_mut()).zip(&parts) {
                 *d = Complex64::new(p[0].iter().sum(), p[1].iter().sum());
@@ -409,124 +426,36 @@ struct Phasors {
     im: [[f64; LANES]; ROWS],
 }
 
-type Kernel = fn(&Phasors, &Phasors, &mut [[f64; LANES]], &mut [[f64; LANES]]);
+simd::simd_dispatch!(
+    unsafe fn sweep_on => kernel_generic(
+        c: &Phasors,
+        s: &Phasors,
+        part_re: &mut [[f64; LANES]],
+        part_im: &mut [[f64; LANES]],
+    )
+);
 
-/// The widest kernel this CPU runs. Every variant uses fused multiply-adds (the fallback through
-/// the correctly rounded software `mul_add`, slow but only on CPUs without FMA), so the sums have
-/// the same bits on every machine.
-fn select_kernel() -> Kernel {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f")
-            && std::arch::is_x86_feature_detected!("fma")
-        {
-            return kernel_avx512;
-        }
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-        {
-            return kernel_avx2;
-        }
-    }
-    kernel_generic::<true>
-}
-
-#[cfg(target_arch = "x86_64")]
-fn kernel_avx512(
-    c: &Phasors,
-    s: &Phasors,
-    part_re: &mut [[f64; LANES]],
-    part_im: &mut [[f64; LANES]],
-) {
-    #[target_feature(enable = "avx512f,fma")]
-    fn inner(c: &Phasors, s: &Phasors, part_re: &mut [[f64; LANES]], part_im: &mut [[f64; LANES]]) {
-        kernel_generic::<true>(c, s, part_re, part_im);
-    }
-    // SAFETY: selected by `select_kernel` only when the CPU reports avx512f and fma.
-    unsafe { inner(c, s, part_re, part_im) }
-}
-
-#[cfg(target_arch = "x86_64")]
-fn kernel_avx2(
-    c: &Phasors,
-    s: &Phasors,
-    part_re: &mut [[f64; LANES]],
-    part_im: &mut [[f64; LANES]],
-) {
-    #[target_feature(enable = "avx2,fma")]
-    fn inner(c: &Phasors, s: &Phasors, part_re: &mut [[f64; LANES]], part_im: &mut [[f64; LANES]]) {
-        kernel_generic::<true>(c, s, part_re, part_im);
-    }
-    // SAFETY: selected by `select_kernel` only when the CPU reports avx2 and fma.
-    unsafe { inner(c, s, part_re, part_im) }
-}
-
-type PairKernel = fn(&Phasors, &[[f64; LANES]; ROWS], &Phasors, &mut [[[f64; LANES]; 4]]);
-
-fn select_pair_kernel() -> PairKernel {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f")
-            && std::arch::is_x86_feature_detected!("fma")
-        {
-            return pair_avx512;
-        }
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-        {
-            return pair_avx2;
-        }
-    }
-    pair_generic::<true>
-}
-
-#[cfg(target_arch = "x86_64")]
-fn pair_avx512(
-    c: &Phasors,
-    y: &[[f64; LANES]; ROWS],
-    s: &Phasors,
-    parts: &mut [[[f64; LANES]; 4]],
-) {
-    #[target_feature(enable = "avx512f,fma")]
-    fn inner(c: &Phasors, y: &[[f64; LANES]; ROWS], s: &Phasors, parts: &mut [[[f64; LANES]; 4]]) {
-        pair_generic::<true>(c, y, s, parts);
-    }
-    // SAFETY: selected by `select_pair_kernel` only when the CPU reports avx512f and fma.
-    unsafe { inner(c, y, s, parts) }
-}
-
-#[cfg(target_arch = "x86_64")]
-fn pair_avx2(c: &Phasors, y: &[[f64; LANES]; ROWS], s: &Phasors, parts: &mut [[[f64; LANES]; 4]]) {
-    #[target_feature(enable = "avx2,fma")]
-    fn inner(c: &Phasors, y: &[[f64; LANES]; ROWS], s: &Phasors, parts: &mut [[[f64; LANES]; 4]]) {
-        pair_generic::<true>(c, y, s, parts);
-    }
-    // SAFETY: selected by `select_pair_kernel` only when the CPU reports avx2 and fma.
-    unsafe { inner(c, y, s, parts) }
-}
+simd::simd_dispatch!(
+    unsafe fn pair_sweep_on => pair_generic(
+        c: &Phasors,
+        y: &[[f64; LANES]; ROWS],
+        s: &Phasors,
+        parts: &mut [[[f64; LANES]; 4]],
+    )
+);
 
 /// As [`kernel_generic`] with unweighted phasors, accumulating `y c` (dirty: parts 0, 1) and `c`
 /// (window: parts 2, 3).
 #[inline(always)]
-fn pair_generic<const FMA: bool>(
+fn pair_generic(
     c: &Phasors,
     y: &[[f64; LANES]; ROWS],
     s: &Phasors,
     parts: &mut [[[f64; LANES]; 4]],
 ) {
-    let fma = |a: f64, b: f64, c: f64| if FMA { a.mul_add(b, c) } else { a * b + c };
-    let mul_sub = |a: f64, b: f64, c: f64, d: f64| {
-        if FMA {
-            a.mul_add(b, -(c * d))
-        } else {
-            a * b - c * d
-        }
-    };
-    let mul_add = |a: f64, b: f64, c: f64, d: f64| {
-        if FMA {
-            a.mul_add(b, c * d)
-        } else {
-            a * b + c * d
-        }
-    };
+    let fma = |a: f64, b: f64, c: f64| a.mul_add(b, c);
+    let mul_sub = |a: f64, b: f64, c: f64, d: f64| a.mul_add(b, -(c * d));
+    let mul_add = |a: f64, b: f64, c: f64, d: f64| a.mul_add(b, c * d);
     let (mut cr, mut ci) = (c.re, c.im);
     let (sr, si) = (s.re, s.im);
     for p in parts.iter_mut() {
@@ -547,28 +476,17 @@ fn pair_generic<const FMA: bool>(
 }
 
 /// For each frequency of the block: add the group's phasors into the lane-wide partial sums, then
-/// advance each phasor by its step.
+/// advance each phasor by its step. Explicit `mul_add` and a fixed order, so that every
+/// instruction set of [`simd`] gives the same bits.
 #[inline(always)]
-fn kernel_generic<const FMA: bool>(
+fn kernel_generic(
     c: &Phasors,
     s: &Phasors,
     part_re: &mut [[f64; LANES]],
     part_im: &mut [[f64; LANES]],
 ) {
-    let mul_sub = |a: f64, b: f64, c: f64, d: f64| {
-        if FMA {
-            a.mul_add(b, -(c * d))
-        } else {
-            a * b - c * d
-        }
-    };
-    let mul_add = |a: f64, b: f64, c: f64, d: f64| {
-        if FMA {
-            a.mul_add(b, c * d)
-        } else {
-            a * b + c * d
-        }
-    };
+    let mul_sub = |a: f64, b: f64, c: f64, d: f64| a.mul_add(b, -(c * d));
+    let mul_add = |a: f64, b: f64, c: f64, d: f64| a.mul_add(b, c * d);
     let (mut cr, mut ci) = (c.re, c.im);
     let (sr, si) = (s.re, s.im);
     for (pr, pi) in part_re.iter_mut().zip(part_im.iter_mut()) {
@@ -590,7 +508,8 @@ fn kernel_generic<const FMA: bool>(
 mod tests {
     use super::*;
 
-    /// Every kernel this CPU can run (the dispatcher picks only one) against one `sin_cos` per term.
+    /// Every instruction set this CPU runs (the dispatcher picks only one) against one `sin_cos`
+    /// per term, and bit for bit against the scalar variant.
     #[test]
     fn all_kernels_match_the_naive_sum() {
         let n = 237;
@@ -615,21 +534,6 @@ mod tests {
                     .sum()
             })
             .collect();
-        let mut kernels: Vec<(&str, Kernel, PairKernel)> =
-            vec![("generic", kernel_generic::<false>, pair_generic::<false>)];
-        #[cfg(target_arch = "x86_64")]
-        {
-            if std::arch::is_x86_feature_detected!("avx2")
-                && std::arch::is_x86_feature_detected!("fma")
-            {
-                kernels.push(("avx2", kernel_avx2, pair_avx2));
-            }
-            if std::arch::is_x86_feature_detected!("avx512f")
-                && std::arch::is_x86_feature_detected!("fma")
-            {
-                kernels.push(("avx512", kernel_avx512, pair_avx512));
-            }
-        }
         // Per unit of sum |q|: argument rounding ~4 eps |nu tau| turns in each sum, plus <= 2 eps per
         // recurrence step over a block (doubled), as in tests/spectra_direct.rs.
         let l1: f64 = q.iter().map(|v| v.abs()).sum();
@@ -657,16 +561,27 @@ mod tests {
         };
         // The window's weights sum to 1.
         let tol_w = tol / l1;
-        for (name, k, pk) in kernels {
-            let got = direct_sum_with(&tau, &q, &grid, k);
+        let bits = |v: &[Complex64]| -> Vec<[u64; 2]> {
+            v.iter().map(|c| [c.re.to_bits(), c.im.to_bits()]).collect()
+        };
+        // The pair: dirty on a prefix that ends inside a block, window on the whole grid.
+        let n_dirty = SEED_EVERY + 100;
+        let mut scalar = None;
+        for isa in simd::available() {
+            // SAFETY: `available` lists only sets this CPU supports.
+            let got = unsafe { direct_sum_with(&tau, &q, &grid, isa) };
             let err = max_err(&got, &naive);
-            assert!(err <= tol, "{name}: {err:e} > {tol:e}");
-            // The pair: dirty on a prefix that ends inside a block, window on the whole grid.
-            let n_dirty = SEED_EVERY + 100;
-            let (d, w) = direct_pair_with(&tau, &q, 1.0 / n as f64, &grid, n_dirty, k, pk);
+            assert!(err <= tol, "{isa}: {err:e} > {tol:e}");
+            // SAFETY: as above.
+            let (d, w) = unsafe { direct_pair_with(&tau, &q, 1.0 / n as f64, &grid, n_dirty, isa) };
             assert_eq!((d.len(), w.len()), (n_dirty, grid.n));
             let (ed, ew) = (max_err(&d, &naive[..n_dirty]), max_err(&w, &naive_w));
-            assert!(ed <= tol && ew <= tol_w, "{name} pair: {ed:e}, {ew:e}");
+            assert!(ed <= tol && ew <= tol_w, "{isa} pair: {ed:e}, {ew:e}");
+            let these = (bits(&got), bits(&d), bits(&w));
+            match &scalar {
+                None => scalar = Some(these),
+                Some(reference) => assert!(these == *reference, "{isa} differs from scalar"),
+            }
         }
     }
 }
