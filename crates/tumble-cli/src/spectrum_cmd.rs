@@ -1,21 +1,22 @@
 //! `tumble spectrum`: FFT power spectrum, dirty spectrum, CLEAN or Lomb-Scargle of a time series,
-//! with peaks, a plot and the data behind it.
+//! with peaks, a plot and the data behind it. This file parses the flags and calls the library;
+//! [`report`] writes the files.
 
-use std::path::{Path, PathBuf};
+mod report;
+
+use std::path::PathBuf;
 
 use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
-use serde_json::json;
 use tumble::spectra::{
-    CleanOptions, FftOptions, FreqGrid, LombScargleOptions, LsMethod, Peak, PeakOptions, SumMethod,
-    Taper, annotate_false_alarm, clean, dirty_spectrum, exponential_false_alarm,
-    fft_power_spectrum, find_peaks_with_noise, lomb_scargle, spectral_window,
+    CleanOptions, FftOptions, FreqGrid, LombScargleOptions, PeakOptions, SumMethod, Taper,
+    annotate_false_alarm, clean, dirty_spectrum, exponential_false_alarm, fft_power_spectrum,
+    find_peaks_with_noise, lomb_scargle, spectral_window,
 };
 use tumble::timeseries::TimeSeries;
 
-use crate::csvio::{CsvColumns, csv_text, read_series, write_atomic};
+use crate::csvio::{CsvColumns, read_series, write_atomic};
 use crate::output::{Staging, check_out};
-use crate::plot::{self, Panel, Series};
 use crate::progress_bar::Bar;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -110,30 +111,6 @@ fn relative_times(series: &TimeSeries) -> Result<(TimeSeries, f64)> {
     Ok((s, t0))
 }
 
-fn peaks_json(peaks: &[Peak]) -> serde_json::Value {
-    json!(
-        peaks
-            .iter()
-            .map(|p| {
-                let mut v = json!({
-                    "freq_cpd": p.freq_cpd,
-                    "period_days": 1.0 / p.freq_cpd,
-                    "power": p.power,
-                    "snr": p.snr,
-                });
-                if let Some(fap) = p.false_alarm {
-                    v["false_alarm"] = json!(fap);
-                }
-                if let Some(a) = &p.alias_of {
-                    v["alias_of"] = json!(a.parent_freq_cpd);
-                    v["alias_kind"] = serde_json::to_value(a.kind).unwrap_or_default();
-                }
-                v
-            })
-            .collect::<Vec<_>>()
-    )
-}
-
 /// Grid, power, amplitude (where it applies), the window's grid and power (dirty, clean), and a
 /// second panel above the main one (the dirty spectrum for CLEAN).
 type Computed = (
@@ -147,39 +124,18 @@ type Computed = (
 pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
     check_out(&args.out)?;
     let read = read_series(&args.input, &args.columns)?;
-    if read.skipped_rows > 0 {
-        eprintln!(
-            "note: skipped {} invalid rows of {}",
-            read.skipped_rows,
-            args.input.display()
-        );
-    }
-    if read.was_unsorted {
-        eprintln!(
-            "note: {} is not in time order; sorted",
-            args.input.display()
-        );
-    }
-    let dups = read.series.duplicate_times();
-    if dups > 0 {
-        eprintln!("note: {dups} points share their time with another point");
-    }
+    report::print_read_notes(&read, &args.input);
     let (series, t0) = relative_times(&read.series)?;
     series.require("a spectrum", 3)?;
-    if !(args.fmax_cpd.is_finite() && args.fmax_cpd > 0.0) {
-        bail!("--fmax-cpd must be positive, got {}", args.fmax_cpd);
+    let (fmin, fmax, over) = (args.fmin_cpd, args.fmax_cpd, args.oversampling);
+    if !(fmax.is_finite() && fmax > 0.0) {
+        bail!("--fmax-cpd must be positive, got {fmax}");
     }
-    if !(args.oversampling.is_finite() && args.oversampling > 0.0) {
-        bail!(
-            "--oversampling must be a positive number, got {}",
-            args.oversampling
-        );
+    if !(over.is_finite() && over > 0.0) {
+        bail!("--oversampling must be a positive number, got {over}");
     }
-    if !(args.fmin_cpd.is_finite() && args.fmin_cpd < args.fmax_cpd) {
-        bail!(
-            "--fmin-cpd must be finite and below --fmax-cpd, got {}",
-            args.fmin_cpd
-        );
+    if !(fmin.is_finite() && fmin < fmax) {
+        bail!("--fmin-cpd must be finite and below --fmax-cpd, got {fmin}");
     }
     let method = sum_method(args)?;
     let span = series.span_days();
@@ -187,10 +143,7 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
     let stage = Staging::begin(&args.out)?;
     let out = |name: &str| stage.join(name);
     let ls_opts = LombScargleOptions {
-        method: match method {
-            SumMethod::Direct => LsMethod::Direct,
-            SumMethod::Fast { rel_tol } => LsMethod::Fast { rel_tol },
-        },
+        method,
         ..LombScargleOptions::default()
     };
     // CLEAN's peaks are measured against the clean spectrum's noise floor (see
@@ -251,37 +204,7 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
             };
             let r = clean(&series, &opts, &bar)?;
             bar.finish();
-            let comps = r
-                .components
-                .iter()
-                .map(|c| vec![c.freq_cpd, c.amplitude, c.phase_rad]);
-            write_atomic(
-                &out("components.csv"),
-                csv_text(&["freq_cpd", "amplitude", "phase_rad"], comps).as_bytes(),
-            )?;
-            let rows = (0..r.grid.n).map(|k| {
-                vec![
-                    r.grid.freq_cpd(k),
-                    r.dirty_power[k],
-                    r.clean_power[k],
-                    r.residual_power[k],
-                ]
-            });
-            write_atomic(
-                &out("clean_dirty_residual.csv"),
-                csv_text(
-                    &["freq_cpd", "dirty_power", "clean_power", "residual_power"],
-                    rows,
-                )
-                .as_bytes(),
-            )?;
-            eprintln!(
-                "CLEAN: {} iterations ({:?}), {} components, clean beam sigma {:.5} c/d",
-                r.iterations,
-                r.stop_reason,
-                r.components.len(),
-                r.beam_sigma_cpd
-            );
+            report::write_clean_files(&out, &r)?;
             let amp = r.clean_power.iter().map(|v| 2.0 * v.sqrt()).collect();
             noise_floor = Some(r.noise_floor());
             (
@@ -298,39 +221,12 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
                 args.fmax_cpd,
                 resolution / args.oversampling,
             )?;
-            let opts = LombScargleOptions {
-                method: match method {
-                    SumMethod::Direct => LsMethod::Direct,
-                    SumMethod::Fast { rel_tol } => LsMethod::Fast { rel_tol },
-                },
-                ..LombScargleOptions::default()
-            };
-            let p = lomb_scargle(&series, &grid, &opts)?;
+            let p = lomb_scargle(&series, &grid, &ls_opts)?;
             (grid, p.power, None, None, None)
         }
     };
 
-    // spectrum.csv
-    let rows = (0..grid.n).map(|k| {
-        let mut row = vec![grid.freq_cpd(k), power[k]];
-        if let Some(a) = &amplitude {
-            row.push(a[k]);
-        }
-        row
-    });
-    let header: &[&str] = if amplitude.is_some() {
-        &["freq_cpd", "power", "amplitude"]
-    } else {
-        &["freq_cpd", "power"]
-    };
-    write_atomic(&out("spectrum.csv"), csv_text(header, rows).as_bytes())?;
-    if let Some((wg, wp)) = &window {
-        let rows = (0..wg.n).map(|k| vec![wg.freq_cpd(k), wp[k]]);
-        write_atomic(
-            &out("window.csv"),
-            csv_text(&["freq_cpd", "power"], rows).as_bytes(),
-        )?;
-    }
+    report::write_tables(&out, &grid, &power, amplitude.as_deref(), window.as_ref())?;
 
     // peaks.json
     let peak_opts = PeakOptions {
@@ -377,112 +273,21 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
     }
     write_atomic(
         &out("peaks.json"),
-        serde_json::to_string_pretty(&peaks_json(&peaks))?.as_bytes(),
+        serde_json::to_string_pretty(&report::peaks_json(&peaks))?.as_bytes(),
     )?;
 
-    // plot
-    let freqs = grid.freqs_cpd();
-    let mut panels = Vec::new();
-    let extra_y;
-    if let Some((label, y)) = extra_panel {
-        extra_y = y;
-        panels.push(Panel {
-            title: format!("{} ({label} spectrum)", file_label(&args.input)),
-            x_label: "frequency [cycles/day]",
-            y_label: "power [mag^2]",
-            series: vec![Series {
-                label: "dirty",
-                x: &freqs,
-                y: &extra_y,
-                points: false,
-                color: plot::GREY,
-                err: None,
-            }],
-            markers: vec![],
-            invert_y: false,
-            log_y: false,
-        });
-    }
-    let name = match args.method {
-        Method::Fft => "FFT power",
-        Method::Dirty => "dirty spectrum",
-        Method::Clean => "clean spectrum",
-        Method::LombScargle => "Lomb-Scargle",
-    };
-    panels.push(Panel {
-        title: format!("{} ({name})", file_label(&args.input)),
-        x_label: "frequency [cycles/day]",
-        y_label: if args.method == Method::LombScargle {
-            "power (normalised)"
-        } else {
-            "power [mag^2]"
+    report::write_plot(
+        &out,
+        report::PlotInput {
+            args,
+            grid: &grid,
+            power: &power,
+            extra_panel,
+            peaks: &peaks,
         },
-        series: vec![Series {
-            label: name,
-            x: &freqs,
-            y: &power,
-            points: false,
-            color: if args.method == Method::Clean {
-                plot::RED
-            } else {
-                plot::BLUE
-            },
-            err: None,
-        }],
-        markers: peaks
-            .iter()
-            .filter(|p| p.alias_of.is_none())
-            .take(8)
-            .map(|p| (p.freq_cpd, format!("{:.4}", p.freq_cpd)))
-            .collect(),
-        invert_y: false,
-        log_y: args.log_power,
-    });
-    plot::plot_panels(&out("spectrum"), &panels)?;
-
-    let summary = json!({
-        "input": args.input.display().to_string(),
-        "method": format!("{:?}", args.method),
-        "points": series.len(),
-        "time_origin_days": t0,
-        "time_format": read.time_format.to_string(),
-        "time_column": read.time_col,
-        "span_days": span,
-        "resolution_cpd": resolution,
-        "grid": grid,
-        "peaks": peaks.len(),
-    });
-    write_atomic(
-        &out("summary.json"),
-        serde_json::to_string_pretty(&summary)?.as_bytes(),
     )?;
+    report::write_summary(&out, args, &read, &series, t0, &grid, peaks.len())?;
     stage.commit()?;
-    eprintln!(
-        "{} points over {:.3} d (resolution {:.5} c/d); {} peaks; wrote {}",
-        series.len(),
-        span,
-        resolution,
-        peaks.len(),
-        args.out.display()
-    );
-    for p in peaks.iter().take(5) {
-        eprintln!(
-            "  {:>10.5} c/d  P = {:>10.6} d  power {:.4e}  SNR {:.1}{}",
-            p.freq_cpd,
-            1.0 / p.freq_cpd,
-            p.power,
-            p.snr,
-            p.alias_of
-                .as_ref()
-                .map(|a| format!("  (alias of {:.5})", a.parent_freq_cpd))
-                .unwrap_or_default()
-        );
-    }
+    report::print_summary(&series, &peaks, &args.out);
     Ok(())
-}
-
-fn file_label(p: &Path) -> String {
-    p.file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default()
 }

@@ -11,8 +11,9 @@
 use num_complex::Complex64;
 use rayon::prelude::*;
 
-use super::direct::{MAX_GRID_LEN, Prepared, check_grid, dirty_and_window_direct, hermitian_sum};
+use super::direct::{Prepared, dirty_and_window_direct, hermitian_sum};
 use super::{ComplexSpectrum, FreqGrid, SpectraError, SumMethod};
+use super::{MAX_GRID_LEN, check_grid};
 use crate::progress::Progress;
 use crate::timeseries::TimeSeries;
 

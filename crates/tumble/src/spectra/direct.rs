@@ -17,23 +17,20 @@
 use num_complex::Complex64;
 use rayon::prelude::*;
 
-use super::{FreqGrid, SpectraError, nufft};
+use super::{FreqGrid, SpectraError, check_grid, nufft};
 use crate::simd::{self, Isa};
 use crate::timeseries::TimeSeries;
 
-/// Frequencies between exact re-seeds of the phasor recurrence (and the unit of parallel work).
-/// Longer blocks amortise the seeding `sin_cos` (one per point per block, ~80 terms' worth of
-/// time) but let the recurrence error grow linearly; 512 keeps the seeds below ~15% of the time
-/// and the recurrence error below ~2.3e-13.
+/// Frequencies between exact re-seeds of the phasor recurrences of the direct sums here and of
+/// Lomb-Scargle (and their unit of parallel work). Longer blocks amortise the seeding `sin_cos`
+/// (one per point per block, ~80 terms' worth of time) but let the recurrence error grow
+/// linearly; 512 keeps the seeds below ~15% of the time and the recurrence error below ~2.3e-13.
+/// Public because the error bounds of `tests/spectra_direct.rs` are written in it.
 pub const SEED_EVERY: usize = 512;
 
 /// Points per lane row: the widest vector (AVX-512, 8 f64); narrower units take it as 2 or 4
 /// vectors.
 const LANES: usize = 8;
-
-/// Largest grid accepted (frequencies): beyond this a spectrum of 16-byte values needs more than
-/// 4 GiB, which is a mistake in the grid, not a request.
-pub const MAX_GRID_LEN: usize = 1 << 28;
 
 /// Below this requested relative accuracy the fast path cannot deliver (the Gaussian spreading
 /// kernel is capped at 2 x 16 + 1 grid points and the FFT rounding, amplified ~e^4 by the
@@ -63,8 +60,9 @@ impl ComplexSpectrum {
     }
 }
 
-/// How the Fourier sums are evaluated.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+/// How the Fourier sums are evaluated: one enum for the dirty spectrum, the window, CLEAN and
+/// Lomb-Scargle (which accepts `rel_tol` in `(0, 0.01]` only, see [`super::lomb_scargle()`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub enum SumMethod {
     /// Direct summation (phasor recurrence with exact re-seeding), O(N Nf), accurate to ~1e-12.
     #[default]
@@ -161,16 +159,6 @@ fn spectrum(
         values,
         t_ref_days: prep.t_ref_days,
     })
-}
-
-/// Error for grids too large to allocate (see [`MAX_GRID_LEN`]).
-pub(crate) fn check_grid(grid: &FreqGrid) -> Result<(), SpectraError> {
-    if grid.n > MAX_GRID_LEN {
-        return Err(SpectraError::InvalidGrid {
-            reason: format!("{} frequencies exceed the limit of {MAX_GRID_LEN}", grid.n),
-        });
-    }
-    Ok(())
 }
 
 /// `sum_r q_r exp(-2 pi i nu_k tau_r)` for real weights `q` on any grid: the non-negative part

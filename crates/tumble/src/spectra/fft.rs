@@ -52,6 +52,24 @@ pub struct PowerSpectrum {
     pub amplitude: Vec<f64>,
 }
 
+/// Smallest `2^a 3^b 5^c >= n` (sizes rustfft handles with its fastest butterflies): the length
+/// of every oversampled NUFFT grid.
+pub(crate) fn next_fast_len(n: usize) -> usize {
+    let mut m = n.max(1);
+    loop {
+        let mut r = m;
+        for p in [2, 3, 5] {
+            while r.is_multiple_of(p) {
+                r /= p;
+            }
+        }
+        if r == 1 {
+            return m;
+        }
+        m += 1;
+    }
+}
+
 /// The FFT power spectrum of an evenly sampled series (mean subtracted), `0..=` Nyquist.
 pub fn fft_power_spectrum(
     series: &TimeSeries,

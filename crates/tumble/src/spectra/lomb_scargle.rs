@@ -20,13 +20,13 @@
 //! centred on its mid-time, which halves the phase arguments and their rounding.
 //!
 //! # Methods
-//! - [`LsMethod::Direct`]: exact sums. For each point the phasor `exp(2 pi i f_k t)` is advanced
+//! - [`SumMethod::Direct`]: exact sums. For each point the phasor `exp(2 pi i f_k t)` is advanced
 //!   along the uniform grid by one complex multiplication per step, and re-seeded from an exact
-//!   sine and cosine every [`RESEED_STEPS`] steps, so the recurrence error stays below
-//!   ~`RESEED_STEPS * eps` of the sums. Frequency blocks run in parallel (rayon); points are
-//!   processed in L1-sized blocks by explicit AVX-512 or AVX2+FMA kernels chosen at run time (a
-//!   scalar kernel elsewhere), two frequencies per pass over the points.
-//! - [`LsMethod::Fast`]: the same six sums by a non-uniform FFT of type 1 written here
+//!   sine and cosine every [`SEED_EVERY`] steps, so the recurrence error stays below
+//!   ~`SEED_EVERY * eps` of the sums. Frequency blocks run in parallel (rayon); points are
+//!   processed in L1-sized blocks by one lane kernel compiled for each instruction set of
+//!   [`crate::simd`] (same bits on all), two frequencies per pass over the points.
+//! - [`SumMethod::Fast`]: the same six sums by a non-uniform FFT of type 1 written here
 //!   (Gaussian gridding with the fast exponential factorisation of Greengard & Lee 2004, SIAM Rev.
 //!   46, 443, oversampling 2): one transform for `C, S` and `YC, YS` (shared kernel), one at the
 //!   doubled phase for `C2, S2`. The spreading half-width follows from the requested `rel_tol`
@@ -40,7 +40,9 @@
 use num_complex::Complex64;
 use rayon::prelude::*;
 
-use super::{FreqGrid, SpectraError};
+use super::fft::next_fast_len;
+use super::{FreqGrid, SEED_EVERY, SpectraError, SumMethod, check_grid};
+use crate::simd;
 use crate::timeseries::TimeSeries;
 
 /// Normalisation of the power (astropy's names).
@@ -57,15 +59,11 @@ pub enum LsNormalization {
     Psd,
 }
 
-/// How the sums are evaluated.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-pub enum LsMethod {
-    /// Exact sums (trig recurrence along the grid, re-seeded).
-    Direct,
-    /// Non-uniform FFT; `rel_tol` in `(0, 0.01]` is the target accuracy of the power relative to the
-    /// largest power of the periodogram.
-    Fast { rel_tol: f64 },
-}
+/// How the sums are evaluated: the spectra's one method enum, [`SumMethod`] (the name kept for
+/// callers). `Direct`: exact sums (trig recurrence along the grid, re-seeded); `Fast { rel_tol }`:
+/// non-uniform FFT, `rel_tol` in `(0, 0.01]` the target accuracy of the power relative to the
+/// largest power of the periodogram.
+pub type LsMethod = SumMethod;
 
 /// Options of [`lomb_scargle`].
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -101,17 +99,17 @@ pub struct Periodogram {
     pub power: Vec<f64>,
 }
 
-/// Steps of the phasor recurrence between exact re-seeds. The phase error of one step is a few
-/// eps (rounding of the step phasor and of the product), so after 512 steps the phasors are good to
-/// ~1e-13, far below what the tests resolve, while the `sin_cos` re-seeds cost 1/512 of the pairs.
-pub const RESEED_STEPS: usize = 512;
-
 /// Points per block of the direct sums: the block's state (8 arrays of 512 doubles, 32 kB) stays
 /// in L1/L2 while the block sweeps its frequencies.
 const POINT_BLOCK: usize = 512;
 
-/// Independent accumulator lanes of the direct kernel (two AVX2 or one AVX-512 register).
+/// Points are padded to a multiple of this (zero weights), so that blocks hold whole lanes.
 const LANES: usize = 8;
+
+/// Independent accumulator lanes of the direct kernel: one AVX2 register. Every instruction set
+/// runs the same lanes so that each lane adds its points in the same order and the sums have the
+/// same bits everywhere (AVX-512 thus gains only from its wider encodings, not from 8 lanes).
+const KERNEL_LANES: usize = 4;
 
 /// The six sums at one frequency: `[C, S, YC, YS, C2, S2]`.
 type Sums = [f64; 6];
@@ -179,11 +177,6 @@ fn prepare(series: &TimeSeries, opts: &LombScargleOptions) -> Result<Prepared, S
         w_total,
         floating_mean: opts.floating_mean,
     })
-}
-
-fn check_grid(grid: &FreqGrid) -> Result<(), SpectraError> {
-    // The fields are public: re-validate.
-    FreqGrid::new(grid.f0_cpd, grid.df_cpd, grid.n).map(|_| ())
 }
 
 /// The generalised Lomb-Scargle periodogram of `series` on `grid`.
@@ -278,7 +271,7 @@ fn round_fast(x: f64) -> f64 {
 }
 
 /// `(sin, cos)` of `2 pi x` for x in cycles, to ~1 ulp, without a libm call (the direct sums
-/// re-seed ~N Nf / RESEED_STEPS phasors; libm's `sin` + `cos` cost as much as the sums there).
+/// re-seed ~N Nf / SEED_EVERY phasors; libm's `sin` + `cos` cost as much as the sums there).
 ///
 /// The whole cycles and then the quarter cycles `q` are removed exactly (`x - round(x)` and
 /// `r - q/4` are exact in binary), leaving `|2 pi r'| <= pi/4`, where the Taylor series of sin to
@@ -325,10 +318,10 @@ fn direct_sums(prep: &Prepared, grid: &FreqGrid) -> Vec<Sums> {
     let wy = pad(&prep.wy);
     let (sd, cd): (Vec<f64>, Vec<f64>) = t.iter().map(|&t| sin_cos_cycles(grid.df_cpd * t)).unzip();
     let mut out = vec![[0.0; 6]; grid.n];
-    out.par_chunks_mut(RESEED_STEPS)
+    out.par_chunks_mut(SEED_EVERY)
         .enumerate()
         .for_each(|(b, chunk)| {
-            let f_start = grid.freq_cpd(b * RESEED_STEPS);
+            let f_start = grid.freq_cpd(b * SEED_EVERY);
             let mut c = vec![0.0; POINT_BLOCK];
             let mut s = vec![0.0; POINT_BLOCK];
             for start in (0..n_pad).step_by(POINT_BLOCK) {
@@ -363,28 +356,52 @@ struct Block<'a> {
     wy: &'a [f64],
 }
 
+/// The direct kernel on the instruction set of [`simd::isa`].
 fn run_kernel(block: Block<'_>, out: &mut [Sums]) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            // SAFETY: the CPU has the features the function is compiled for (checked above).
-            unsafe { kernel_avx512(block, out) };
-            return;
+    // SAFETY: `simd::isa()` returns only instruction sets this CPU supports.
+    unsafe { run_kernel_on(simd::isa(), block, out) }
+}
+
+/// The direct kernel for `isa`: [`kernel_lanes`] (portable) on the scalar set, `kernel_m256`
+/// (explicit AVX2 intrinsics: the compiler does not reach their speed from the portable form)
+/// on the others; the two give the same bits (unit tests).
+///
+/// # Safety
+/// The CPU must support `isa` ([`simd::Isa::is_supported`]).
+unsafe fn run_kernel_on(isa: simd::Isa, block: Block<'_>, out: &mut [Sums]) {
+    match isa {
+        #[cfg(target_arch = "x86_64")]
+        simd::Isa::Avx512Fma => {
+            /// # Safety
+            /// The CPU must have AVX-512F, AVX2 and FMA.
+            #[target_feature(enable = "avx512f,avx2,fma")]
+            unsafe fn avx512(block: Block<'_>, out: &mut [Sums]) {
+                // SAFETY: AVX2 and FMA are enabled here.
+                unsafe { kernel_m256(block, out) }
+            }
+            // SAFETY: the caller guarantees the CPU supports `isa`.
+            unsafe { avx512(block, out) }
         }
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-        {
-            // SAFETY: as above.
-            unsafe { kernel_avx2(block, out) };
-            return;
+        #[cfg(target_arch = "x86_64")]
+        simd::Isa::Avx2Fma => {
+            /// # Safety
+            /// The CPU must have AVX2 and FMA.
+            #[target_feature(enable = "avx2,fma")]
+            unsafe fn avx2(block: Block<'_>, out: &mut [Sums]) {
+                // SAFETY: AVX2 and FMA are enabled here.
+                unsafe { kernel_m256(block, out) }
+            }
+            // SAFETY: the caller guarantees the CPU supports `isa`.
+            unsafe { avx2(block, out) }
         }
+        _ => kernel_lanes(block, out),
     }
-    kernel_scalar(block, out);
 }
 
 /// Stores the per-lane accumulators `acc` (sums over lanes) into `o`: `[C, S, YC, YS, C2, S2]`
 /// from `[sum w c, sum w s, sum wy c, sum wy s, sum w c^2, sum w c s]`, except that `C2` lacks its
 /// `- sum w = -1` (subtracted once at the end): `cos 2theta = 2 c^2 - 1` uses `c^2 + s^2 = 1`, exact
-/// up to the phasors' magnitude drift (~RESEED_STEPS eps, as their phase).
+/// up to the phasors' magnitude drift (~SEED_EVERY eps, as their phase).
 #[inline(always)]
 fn add_sums(o: &mut Sums, acc: [f64; 6]) {
     o[0] += acc[0];
@@ -395,8 +412,15 @@ fn add_sums(o: &mut Sums, acc: [f64; 6]) {
     o[5] += 2.0 * acc[5];
 }
 
-/// The scalar kernel (non-x86 or old CPUs), the reference of the SIMD ones in the unit tests.
-fn kernel_scalar(block: Block<'_>, out: &mut [Sums]) {
+/// The direct kernel, portable: adds the sums of one point block to consecutive frequencies `out` (two per
+/// pass over the points, halving the state loads and stores), and advances the phasors. Per point
+/// and frequency: 2 mul, 2 add, 4 FMA for the sums, 2 mul and 2 FMA for the rotation, in
+/// [`KERNEL_LANES`] lanes that the compiler maps onto vector registers; explicit `mul_add` and a
+/// fixed order (lanes summed left to right at the end) give the same bits on every instruction
+/// set.
+#[inline(always)]
+fn kernel_lanes(block: Block<'_>, out: &mut [Sums]) {
+    const L: usize = KERNEL_LANES;
     let Block {
         c,
         s,
@@ -405,113 +429,101 @@ fn kernel_scalar(block: Block<'_>, out: &mut [Sums]) {
         w,
         wy,
     } = block;
-    for o in out.iter_mut() {
-        let mut acc = [0.0f64; 6];
-        for i in 0..c.len() {
-            let (ci, si) = (c[i], s[i]);
-            let wc = w[i] * ci;
-            acc[0] += wc;
-            acc[1] += w[i] * si;
-            acc[2] += wy[i] * ci;
-            acc[3] += wy[i] * si;
-            acc[4] += wc * ci;
-            acc[5] += wc * si;
-            c[i] = ci * cd[i] - si * sd[i];
-            s[i] = si * cd[i] + ci * sd[i];
+    let n = c.len();
+    assert!(n % L == 0 && [s.len(), cd.len(), sd.len(), w.len(), wy.len()] == [n; 5]);
+    let lanes = |v: &[f64], i: usize| -> [f64; L] { std::array::from_fn(|l| v[i + l]) };
+    for pair in out.chunks_mut(2) {
+        let mut a = [[0.0f64; L]; 12];
+        for i in (0..n).step_by(L) {
+            let (mut cv, mut sv) = (lanes(c, i), lanes(s, i));
+            let (cdv, sdv, wv, wyv) = (lanes(cd, i), lanes(sd, i), lanes(w, i), lanes(wy, i));
+            // Both frequencies of the pair, even when `pair` has one (the extra rotation is
+            // discarded with the block's phasors).
+            for f in 0..2 {
+                let a = &mut a[6 * f..6 * f + 6];
+                for l in 0..L {
+                    let wc = wv[l] * cv[l];
+                    a[0][l] += wc;
+                    a[1][l] = wv[l].mul_add(sv[l], a[1][l]);
+                    a[2][l] = wyv[l].mul_add(cv[l], a[2][l]);
+                    a[3][l] = wyv[l].mul_add(sv[l], a[3][l]);
+                    a[4][l] = wc.mul_add(cv[l], a[4][l]);
+                    a[5][l] = wc.mul_add(sv[l], a[5][l]);
+                    let nc = cv[l].mul_add(cdv[l], -(sv[l] * sdv[l]));
+                    sv[l] = sv[l].mul_add(cdv[l], cv[l] * sdv[l]);
+                    cv[l] = nc;
+                }
+            }
+            c[i..i + L].copy_from_slice(&cv);
+            s[i..i + L].copy_from_slice(&sv);
         }
-        add_sums(o, acc);
+        for (f, o) in pair.iter_mut().enumerate() {
+            add_sums(o, std::array::from_fn(|q| a[6 * f + q].iter().sum()));
+        }
     }
 }
 
-/// The direct kernel on x86 SIMD vectors: adds the sums of one point block to consecutive
-/// frequencies `out` (two per pass over the points, halving the state loads and stores), and
-/// advances the phasors. Per point and frequency: 2 mul, 2 add, 4 FMA for the sums, 2 mul and
-/// 2 FMA for the rotation.
-macro_rules! simd_kernel {
-    ($name:ident, $feat:literal, $lanes:literal, $zero:ident, $load:ident, $store:ident,
-     $add:ident, $mul:ident, $fmadd:ident, $fmsub:ident) => {
-        #[cfg(target_arch = "x86_64")]
-        #[target_feature(enable = $feat)]
-        fn $name(block: Block<'_>, out: &mut [Sums]) {
-            use std::arch::x86_64::*;
-            let Block {
-                c,
-                s,
-                cd,
-                sd,
-                w,
-                wy,
-            } = block;
-            let n = c.len();
-            assert!(n % $lanes == 0 && [s.len(), cd.len(), sd.len(), w.len(), wy.len()] == [n; 5]);
-            let (pc, ps) = (c.as_mut_ptr(), s.as_mut_ptr());
-            let (pcd, psd, pw, pwy) = (cd.as_ptr(), sd.as_ptr(), w.as_ptr(), wy.as_ptr());
-            for pair in out.chunks_mut(2) {
-                let mut a = [$zero(); 12];
-                for i in (0..n).step_by($lanes) {
-                    // SAFETY: i + lanes <= n, the length of all six slices (asserted above).
-                    unsafe {
-                        let mut cv = $load(pc.add(i));
-                        let mut sv = $load(ps.add(i));
-                        let cdv = $load(pcd.add(i));
-                        let sdv = $load(psd.add(i));
-                        let wv = $load(pw.add(i));
-                        let wyv = $load(pwy.add(i));
-                        for f in 0..2 {
-                            let wc = $mul(wv, cv);
-                            a[6 * f] = $add(a[6 * f], wc);
-                            a[6 * f + 1] = $fmadd(wv, sv, a[6 * f + 1]);
-                            a[6 * f + 2] = $fmadd(wyv, cv, a[6 * f + 2]);
-                            a[6 * f + 3] = $fmadd(wyv, sv, a[6 * f + 3]);
-                            a[6 * f + 4] = $fmadd(wc, cv, a[6 * f + 4]);
-                            a[6 * f + 5] = $fmadd(wc, sv, a[6 * f + 5]);
-                            let nc = $fmsub(cv, cdv, $mul(sv, sdv));
-                            sv = $fmadd(sv, cdv, $mul(cv, sdv));
-                            cv = nc;
-                        }
-                        $store(pc.add(i), cv);
-                        $store(ps.add(i), sv);
-                    }
+/// [`kernel_lanes`] with AVX2 intrinsics, operation for operation (same lanes, same fused and
+/// unfused operations, lanes summed left to right), hence the same bits.
+///
+/// # Safety
+/// The CPU must have AVX2 and FMA, and the caller must be compiled with them enabled.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn kernel_m256(block: Block<'_>, out: &mut [Sums]) {
+    use std::arch::x86_64::*;
+    const L: usize = KERNEL_LANES;
+    let Block {
+        c,
+        s,
+        cd,
+        sd,
+        w,
+        wy,
+    } = block;
+    let n = c.len();
+    assert!(n % L == 0 && [s.len(), cd.len(), sd.len(), w.len(), wy.len()] == [n; 5]);
+    let (pc, ps) = (c.as_mut_ptr(), s.as_mut_ptr());
+    let (pcd, psd, pw, pwy) = (cd.as_ptr(), sd.as_ptr(), w.as_ptr(), wy.as_ptr());
+    for pair in out.chunks_mut(2) {
+        // SAFETY (all blocks below): the caller has AVX2 and FMA; i + L <= n, the length of all
+        // six slices (asserted above); `lanes` holds exactly one vector.
+        let mut a = [unsafe { _mm256_setzero_pd() }; 12];
+        for i in (0..n).step_by(L) {
+            unsafe {
+                let mut cv = _mm256_loadu_pd(pc.add(i));
+                let mut sv = _mm256_loadu_pd(ps.add(i));
+                let cdv = _mm256_loadu_pd(pcd.add(i));
+                let sdv = _mm256_loadu_pd(psd.add(i));
+                let wv = _mm256_loadu_pd(pw.add(i));
+                let wyv = _mm256_loadu_pd(pwy.add(i));
+                for f in 0..2 {
+                    let wc = _mm256_mul_pd(wv, cv);
+                    a[6 * f] = _mm256_add_pd(a[6 * f], wc);
+                    a[6 * f + 1] = _mm256_fmadd_pd(wv, sv, a[6 * f + 1]);
+                    a[6 * f + 2] = _mm256_fmadd_pd(wyv, cv, a[6 * f + 2]);
+                    a[6 * f + 3] = _mm256_fmadd_pd(wyv, sv, a[6 * f + 3]);
+                    a[6 * f + 4] = _mm256_fmadd_pd(wc, cv, a[6 * f + 4]);
+                    a[6 * f + 5] = _mm256_fmadd_pd(wc, sv, a[6 * f + 5]);
+                    let nc = _mm256_fmsub_pd(cv, cdv, _mm256_mul_pd(sv, sdv));
+                    sv = _mm256_fmadd_pd(sv, cdv, _mm256_mul_pd(cv, sdv));
+                    cv = nc;
                 }
-                for (f, o) in pair.iter_mut().enumerate() {
-                    let mut acc = [0.0; 6];
-                    for (q, total) in acc.iter_mut().enumerate() {
-                        let mut lanes = [0.0f64; $lanes];
-                        // SAFETY: `lanes` holds exactly one vector.
-                        unsafe { $store(lanes.as_mut_ptr(), a[6 * f + q]) };
-                        *total = lanes.iter().sum();
-                    }
-                    add_sums(o, acc);
-                }
+                _mm256_storeu_pd(pc.add(i), cv);
+                _mm256_storeu_pd(ps.add(i), sv);
             }
         }
-    };
+        for (f, o) in pair.iter_mut().enumerate() {
+            let mut acc = [0.0; 6];
+            for (q, total) in acc.iter_mut().enumerate() {
+                let mut lanes = [0.0f64; L];
+                unsafe { _mm256_storeu_pd(lanes.as_mut_ptr(), a[6 * f + q]) };
+                *total = lanes.iter().sum();
+            }
+            add_sums(o, acc);
+        }
+    }
 }
-
-simd_kernel!(
-    kernel_avx512,
-    "avx512f",
-    8,
-    _mm512_setzero_pd,
-    _mm512_loadu_pd,
-    _mm512_storeu_pd,
-    _mm512_add_pd,
-    _mm512_mul_pd,
-    _mm512_fmadd_pd,
-    _mm512_fmsub_pd
-);
-simd_kernel!(
-    kernel_avx2,
-    "avx2,fma",
-    4,
-    _mm256_setzero_pd,
-    _mm256_loadu_pd,
-    _mm256_storeu_pd,
-    _mm256_add_pd,
-    _mm256_mul_pd,
-    _mm256_fmadd_pd,
-    _mm256_fmsub_pd
-);
 
 // ---------------------------------------------------------------------------------------------
 // Fast sums: type-1 NUFFT by Gaussian gridding
@@ -545,26 +557,10 @@ struct Gridder {
     h_over_2tau: f64,
 }
 
-fn smooth_size(min: usize) -> usize {
-    let mut n = min.max(8);
-    loop {
-        let mut m = n;
-        for p in [2, 3, 5] {
-            while m.is_multiple_of(p) {
-                m /= p;
-            }
-        }
-        if m == 1 {
-            return n;
-        }
-        n += 1;
-    }
-}
-
 impl Gridder {
     fn new(modes: usize, msp: usize) -> Gridder {
         // At least twice the modes (oversampling 2) and room for the kernel to wrap only once.
-        let mr = smooth_size((2 * modes).max(4 * msp + 4));
+        let mr = next_fast_len((2 * modes).max(4 * msp + 4).max(8));
         let r = mr as f64 / modes as f64;
         let m = modes as f64;
         let tau = std::f64::consts::PI * msp as f64 / (m * m * r * (r - 0.5));
@@ -615,23 +611,13 @@ impl Gridder {
 
     /// Spreads the points onto three padded grids: `(w, wy)` strengths at `x1` (one kernel
     /// evaluation for both) and `w2` at `x2`.
+    /// On the instruction set of [`simd::isa`] (vectorised cell updates and kernel series).
     fn spread(&self, pts: &[FastPoint]) -> [Vec<Complex64>; 3] {
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-        {
-            // SAFETY: the CPU has the features `spread_avx2` is compiled for.
-            return unsafe { self.spread_avx2(pts) };
-        }
-        self.spread_generic(pts)
+        spread_kernel(self, pts)
     }
 
-    /// `spread_generic` compiled for AVX2 + FMA (vectorised cell updates and kernel series).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
-    fn spread_avx2(&self, pts: &[FastPoint]) -> [Vec<Complex64>; 3] {
-        self.spread_generic(pts)
-    }
-
+    /// Plain multiplies and adds (no fusion on any instruction set), so every set of [`simd`]
+    /// gives the same bits.
     #[inline(always)]
     fn spread_generic(&self, pts: &[FastPoint]) -> [Vec<Complex64>; 3] {
         let width = 2 * self.msp;
@@ -701,6 +687,17 @@ impl Gridder {
             .map(|(b, d)| b * d)
             .collect()
     }
+}
+
+simd::simd_dispatch!(
+    /// [`Gridder::spread_generic`] on the instruction set of [`simd::isa`].
+    fn spread_kernel / spread_kernel_on => spread_points(g: &Gridder, pts: &[FastPoint])
+        -> [Vec<Complex64>; 3]
+);
+
+#[inline(always)]
+fn spread_points(g: &Gridder, pts: &[FastPoint]) -> [Vec<Complex64>; 3] {
+    g.spread_generic(pts)
 }
 
 /// A cached inverse FFT plan (planning costs as much as a transform of the benchmark sizes).
@@ -897,22 +894,23 @@ mod tests {
         assert!(worst <= 3.0 * f64::EPSILON, "{worst:e}");
     }
 
-    /// Every kernel this CPU can run gives the scalar kernel's sums: the SIMD kernels only reorder
-    /// the additions (8 or 4 lanes, then a horizontal sum) and fuse multiply-adds, a few eps of the
-    /// sums of 64 terms of magnitude <= 1 each; 37 frequencies exercise the odd remainder of the
-    /// two-frequency passes.
+    /// Every instruction set this CPU runs gives the scalar variant's bits, and the sums match
+    /// one libm `sin_cos` per term: the recurrence over 37 frequencies adds a few eps per step to
+    /// sums of 64 terms of magnitude <= 1/64, so 1e-14 absolute is ~50x the expected error. 37
+    /// frequencies exercise the odd remainder of the two-frequency passes.
     #[test]
-    fn simd_kernels_match_scalar_kernel() {
+    fn direct_kernel_every_isa_same_bits_and_matches_naive_sums() {
         use rand::{RngExt, SeedableRng};
         let mut rng = rand_pcg::Pcg64::seed_from_u64(9);
         let n = 64;
+        let (f0, df) = (1.7, 0.003);
         let t: Vec<f64> = (0..n).map(|_| rng.random::<f64>() * 30.0 - 15.0).collect();
         let w: Vec<f64> = (0..n).map(|_| rng.random::<f64>() / n as f64).collect();
         let wy: Vec<f64> = w.iter().map(|w| w * (rng.random::<f64>() - 0.5)).collect();
-        let (sd, cd): (Vec<f64>, Vec<f64>) = t.iter().map(|&t| sin_cos_cycles(0.003 * t)).unzip();
-        let run = |kernel: &dyn Fn(Block<'_>, &mut [Sums])| {
+        let (sd, cd): (Vec<f64>, Vec<f64>) = t.iter().map(|&t| sin_cos_cycles(df * t)).unzip();
+        let run = |isa: simd::Isa| {
             let (mut s, mut c): (Vec<f64>, Vec<f64>) =
-                t.iter().map(|&t| sin_cos_cycles(1.7 * t)).unzip();
+                t.iter().map(|&t| sin_cos_cycles(f0 * t)).unzip();
             let mut out = vec![[0.0; 6]; 37];
             let block = Block {
                 c: &mut c,
@@ -922,40 +920,85 @@ mod tests {
                 w: &w,
                 wy: &wy,
             };
-            kernel(block, &mut out);
+            // SAFETY: `isa` comes from `simd::available`.
+            unsafe { run_kernel_on(isa, block, &mut out) };
             out
         };
-        let reference = run(&|b, o| kernel_scalar(b, o));
-        let mut checked = 0;
-        #[cfg(target_arch = "x86_64")]
-        {
-            let compare = |out: Vec<Sums>| {
-                for (a, b) in out.iter().flatten().zip(reference.iter().flatten()) {
-                    assert!((a - b).abs() < 1e-14, "{a} vs {b}");
+        // [C, S, YC, YS, 2 sum w c^2, 2 sum w c s] (the kernel leaves out C2's -sum w).
+        let naive: Vec<Sums> = (0..37)
+            .map(|k| {
+                let f = f0 + k as f64 * df;
+                let mut o = [0.0; 6];
+                for i in 0..n {
+                    let (sn, cs) = (std::f64::consts::TAU * f * t[i]).sin_cos();
+                    let terms = [w[i] * cs, w[i] * sn, wy[i] * cs, wy[i] * sn];
+                    for q in 0..4 {
+                        o[q] += terms[q];
+                    }
+                    o[4] += 2.0 * w[i] * cs * cs;
+                    o[5] += 2.0 * w[i] * cs * sn;
                 }
-            };
-            if std::arch::is_x86_feature_detected!("avx512f") {
-                // SAFETY: feature detected.
-                compare(run(&|b, o| unsafe { kernel_avx512(b, o) }));
-                checked += 1;
-            }
-            if std::arch::is_x86_feature_detected!("avx2")
-                && std::arch::is_x86_feature_detected!("fma")
-            {
-                // SAFETY: features detected.
-                compare(run(&|b, o| unsafe { kernel_avx2(b, o) }));
-                checked += 1;
-            }
+                o
+            })
+            .collect();
+        let reference = run(simd::Isa::Scalar);
+        for (a, b) in reference.iter().flatten().zip(naive.iter().flatten()) {
+            assert!((a - b).abs() < 1e-14, "{a} vs {b}");
         }
-        println!("{checked} SIMD kernels checked against the scalar kernel");
+        let bits = |v: &[Sums]| -> Vec<u64> { v.iter().flatten().map(|x| x.to_bits()).collect() };
+        for isa in simd::available() {
+            assert_eq!(bits(&run(isa)), bits(&reference), "direct kernel on {isa}");
+        }
+        println!("{} instruction sets compared", simd::available().len());
+    }
+
+    /// The spreading of the fast path gives the scalar variant's bits on every instruction set
+    /// (seeded points, a width and size where the kernel wraps around the periodic grid).
+    #[test]
+    fn spreading_every_isa_same_bits() {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(21);
+        let gridder = Gridder::new(300, fast_half_width(1e-9));
+        let two_pi = std::f64::consts::TAU;
+        let mut c = || Complex64::new(rng.random::<f64>() - 0.5, rng.random::<f64>() - 0.5);
+        let strengths: Vec<[Complex64; 3]> = (0..500).map(|_| [c(), c(), c()]).collect();
+        let pts: Vec<FastPoint> = strengths
+            .iter()
+            .enumerate()
+            .map(|(k, a)| {
+                // Points near both ends of the period as well as inside.
+                let x = (k as f64 * 0.618_033_988_75).fract();
+                FastPoint {
+                    x1: two_pi * x,
+                    x2: two_pi * (2.0 * x).fract(),
+                    a_w: a[0],
+                    a_wy: a[1],
+                    a_w2: a[2],
+                }
+            })
+            .collect();
+        let bits = |g: [Vec<Complex64>; 3]| -> Vec<u64> {
+            g.iter()
+                .flatten()
+                .flat_map(|z| [z.re.to_bits(), z.im.to_bits()])
+                .collect()
+        };
+        // SAFETY: every set comes from `simd::available`.
+        let reference = bits(unsafe { spread_kernel_on(simd::Isa::Scalar, &gridder, &pts) });
+        assert!(reference.iter().any(|&b| b != 0));
+        for isa in simd::available() {
+            let got = bits(unsafe { spread_kernel_on(isa, &gridder, &pts) });
+            assert!(got == reference, "spreading on {isa}");
+        }
     }
 
     #[test]
     fn smooth_sizes() {
-        // 14 = 2 * 7 is not 5-smooth, 15 = 3 * 5 is; 8 is the floor.
-        assert_eq!(smooth_size(14), 15);
-        assert_eq!(smooth_size(3), 8);
+        // 14 = 2 * 7 is not 5-smooth, 15 = 3 * 5 is; 7 = 7 is not, 8 = 2^3 is.
+        assert_eq!(next_fast_len(14), 15);
+        assert_eq!(next_fast_len(7), 8);
+        assert_eq!(next_fast_len(0), 1);
         // 2 * 5863 (the `small` grid): 12000 = 2^5 3 5^3 is the next 5-smooth size.
-        assert_eq!(smooth_size(11726), 12000);
+        assert_eq!(next_fast_len(11726), 12000);
     }
 }

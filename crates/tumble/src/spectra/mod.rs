@@ -5,7 +5,8 @@
 //! Frequencies are in cycles/day (`freq_cpd`), times in days.
 
 mod grid;
-pub use grid::{FreqGrid, MAX_FREQUENCIES, SpectraError};
+pub(crate) use grid::check_grid;
+pub use grid::{FreqGrid, MAX_FREQUENCIES, MAX_GRID_LEN, SpectraError};
 
 // --- direct sums, window, CLEAN, FFT, fast path (one engineer) ---
 mod clean;
@@ -14,8 +15,7 @@ mod fft;
 mod nufft;
 pub use clean::{CleanComponent, CleanOptions, CleanResult, StopReason, clean};
 pub use direct::{
-    ComplexSpectrum, FAST_MIN_REL_TOL, MAX_GRID_LEN, SEED_EVERY, SumMethod, dirty_spectrum,
-    spectral_window,
+    ComplexSpectrum, FAST_MIN_REL_TOL, SEED_EVERY, SumMethod, dirty_spectrum, spectral_window,
 };
 pub use fft::{DEFAULT_CADENCE_REL_TOL, FftOptions, PowerSpectrum, Taper, fft_power_spectrum};
 
@@ -23,8 +23,8 @@ pub use fft::{DEFAULT_CADENCE_REL_TOL, FftOptions, PowerSpectrum, Taper, fft_pow
 mod lomb_scargle;
 mod peaks;
 pub use lomb_scargle::{
-    LombScargleOptions, LsMethod, LsNormalization, Periodogram, RESEED_STEPS,
-    false_alarm_probability, fast_half_width, lomb_scargle,
+    LombScargleOptions, LsMethod, LsNormalization, Periodogram, false_alarm_probability,
+    fast_half_width, lomb_scargle,
 };
 pub use peaks::{
     Alias, AliasKind, MAX_SIDELOBES, Peak, PeakOptions, SIDELOBE_MIN_REL_POWER,

@@ -25,6 +25,7 @@ use rustfft::FftPlanner;
 
 use super::FreqGrid;
 use super::direct::sin_cos_turns;
+use super::fft::next_fast_len;
 
 /// Oversampling of the fine grid (its size over the number of modes).
 const OVERSAMPLING: f64 = 2.0;
@@ -45,23 +46,6 @@ fn error_bound(l1: f64, w: usize) -> f64 {
 fn width_for(abs_tol: f64, l1: f64) -> Option<usize> {
     let w = ((4.0 * l1 / abs_tol).ln() / RATE).ceil().max(2.0);
     (w.is_finite() && w <= MAX_HALF_WIDTH as f64).then_some(w as usize)
-}
-
-/// Smallest `2^a 3^b 5^c >= n` (sizes rustfft handles with its fastest butterflies).
-fn next_fast_len(n: usize) -> usize {
-    let mut m = n.max(1);
-    loop {
-        let mut r = m;
-        for p in [2, 3, 5] {
-            while r.is_multiple_of(p) {
-                r /= p;
-            }
-        }
-        if r == 1 {
-            return m;
-        }
-        m += 1;
-    }
 }
 
 /// `sum_r q_r exp(-2 pi i nu_k tau_r)` on a uniform grid, with error bound at most `rel_tol` of the
