@@ -36,7 +36,7 @@ const LANES: usize = 8;
 /// kernel is capped at 2 x 16 + 1 grid points and the FFT rounding, amplified ~e^4 by the
 /// deconvolution, sits near 1e-13 of sum |q|), so [`SumMethod::Fast`] falls back to the direct
 /// sum.
-pub const FAST_MIN_REL_TOL: f64 = 1e-11;
+pub(crate) const FAST_MIN_REL_TOL: f64 = 1e-11;
 
 /// A complex spectrum on a uniform frequency grid.
 #[derive(Debug, Clone, PartialEq)]

@@ -29,7 +29,7 @@ pub struct FftOptions {
 /// Times written with 8 decimals (as the benchmark data) at a 5-minute cadence jitter by up to
 /// 1e-8 d / 3.5e-3 d ≈ 3e-6 of the step; 1e-5 accepts that, and the phase it ignores at the Nyquist
 /// frequency, `pi * 1e-5`, is far below any spectral feature.
-pub const DEFAULT_CADENCE_REL_TOL: f64 = 1e-5;
+pub(crate) const DEFAULT_CADENCE_REL_TOL: f64 = 1e-5;
 
 impl Default for FftOptions {
     fn default() -> Self {

@@ -33,11 +33,11 @@ pub enum SpectraError {
 }
 
 /// Most frequencies a grid built by [`FreqGrid::from_range`] may have (0.8 GB per f64 column).
-pub const MAX_FREQUENCIES: usize = 100_000_000;
+pub(crate) const MAX_FREQUENCIES: usize = 100_000_000;
 
 /// Largest grid accepted (frequencies): beyond this a spectrum of 16-byte values needs more than
 /// 4 GiB, which is a mistake in the grid, not a request.
-pub const MAX_GRID_LEN: usize = 1 << 28;
+pub(crate) const MAX_GRID_LEN: usize = 1 << 28;
 
 /// The check of every spectrum: the grid's fields are public, so it is re-validated as
 /// [`FreqGrid::new`] would, and grids too large to allocate are refused (see [`MAX_GRID_LEN`]).

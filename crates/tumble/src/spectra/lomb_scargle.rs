@@ -535,7 +535,7 @@ unsafe fn kernel_m256(block: Block<'_>, out: &mut [Sums]) {
 /// 6 digits at m = 6, 12 at m = 12). The power at the noise floor is a ratio of sums that are
 /// ~`sqrt(N)` times smaller than `sum |strength|`, so two more digits (and one for safety) are asked
 /// of the sums than of the power; the test `fast_matches_direct_*` checks the result.
-pub fn fast_half_width(rel_tol: f64) -> usize {
+pub(crate) fn fast_half_width(rel_tol: f64) -> usize {
     let digits = -rel_tol.log10() + 3.0;
     (digits.ceil() as usize).clamp(3, 15)
 }

@@ -4,30 +4,33 @@
 //!
 //! Frequencies are in cycles/day (`freq_cpd`), times in days.
 
+// Tuning constants are private to the crate (documented where they are defined), except those
+// the integration tests write their bounds in.
 mod grid;
-pub(crate) use grid::check_grid;
-pub use grid::{FreqGrid, MAX_FREQUENCIES, MAX_GRID_LEN, SpectraError};
+pub use grid::{FreqGrid, SpectraError};
+pub(crate) use grid::{MAX_GRID_LEN, check_grid};
 
-// --- direct sums, window, CLEAN, FFT, fast path (one engineer) ---
+// --- direct sums, window, CLEAN, FFT, fast path ---
 mod clean;
 mod direct;
 mod fft;
 mod nufft;
 pub use clean::{CleanComponent, CleanOptions, CleanResult, StopReason, clean};
-pub use direct::{
-    ComplexSpectrum, FAST_MIN_REL_TOL, SEED_EVERY, SumMethod, dirty_spectrum, spectral_window,
-};
-pub use fft::{DEFAULT_CADENCE_REL_TOL, FftOptions, PowerSpectrum, Taper, fft_power_spectrum};
+/// Public because the error bounds of the integration tests are written in it.
+pub use direct::SEED_EVERY;
+pub use direct::{ComplexSpectrum, SumMethod, dirty_spectrum, spectral_window};
+pub use fft::{FftOptions, PowerSpectrum, Taper, fft_power_spectrum};
 
-// --- Lomb-Scargle and peaks (another engineer) ---
+// --- Lomb-Scargle and peaks ---
 mod lomb_scargle;
 mod peaks;
 pub use lomb_scargle::{
     LombScargleOptions, LsMethod, LsNormalization, Periodogram, false_alarm_probability,
-    fast_half_width, lomb_scargle,
+    lomb_scargle,
 };
+/// Public because `tests/spectra_peaks.rs` checks the sidelobe rule against it.
+pub use peaks::SIDELOBE_MIN_REL_POWER;
 pub use peaks::{
-    Alias, AliasKind, MAX_SIDELOBES, Peak, PeakOptions, SIDELOBE_MIN_REL_POWER,
-    SIDELOBE_POWER_FACTOR, annotate_false_alarm, exponential_false_alarm, find_peaks,
+    Alias, AliasKind, Peak, PeakOptions, annotate_false_alarm, exponential_false_alarm, find_peaks,
     find_peaks_with_noise, window_sidelobes,
 };

@@ -44,13 +44,13 @@ use crate::timeseries::TimeSeries;
 pub const SIDELOBE_MIN_REL_POWER: f64 = 0.01;
 
 /// At most this many sidelobe offsets (the strongest) are used for alias flags.
-pub const MAX_SIDELOBES: usize = 16;
+pub(crate) const MAX_SIDELOBES: usize = 16;
 
 /// A peak near a sidelobe offset `o` of a parent of power `P` is flagged only if its power is at
 /// most this factor times `r(o) P`, the leakage expected through that sidelobe: interference with
 /// noise and other terms can raise an alias by a factor ~2; a true term much stronger than the
 /// leakage is not an alias. (Daily aliases +-1, +-2 c/d are flagged without this test.)
-pub const SIDELOBE_POWER_FACTOR: f64 = 3.0;
+pub(crate) const SIDELOBE_POWER_FACTOR: f64 = 3.0;
 
 /// The default noise window spans at least this many resolution elements: enough samples of the
 /// local noise outside the peak's own element (2 of them) for a stable median.
