@@ -70,6 +70,21 @@ pub(crate) fn next_fast_len(n: usize) -> usize {
     }
 }
 
+/// The complex FFT plan of `len` points in `direction`, from one planner shared by every NUFFT of
+/// the process (planning costs as much as a transform of the benchmark sizes). A planner builds
+/// the same plan for a length whether fresh or cached, so caching changes no bits.
+pub(crate) fn fft_plan(
+    len: usize,
+    direction: rustfft::FftDirection,
+) -> std::sync::Arc<dyn rustfft::Fft<f64>> {
+    static PLANNER: std::sync::OnceLock<std::sync::Mutex<rustfft::FftPlanner<f64>>> =
+        std::sync::OnceLock::new();
+    let planner = PLANNER.get_or_init(|| std::sync::Mutex::new(rustfft::FftPlanner::new()));
+    // A poisoned lock only means another thread panicked while planning; the cache is still usable.
+    let mut guard = planner.lock().unwrap_or_else(|e| e.into_inner());
+    guard.plan_fft(len, direction)
+}
+
 /// The FFT power spectrum of an evenly sampled series (mean subtracted), `0..=` Nyquist.
 pub fn fft_power_spectrum(
     series: &TimeSeries,

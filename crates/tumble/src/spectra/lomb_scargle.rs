@@ -40,7 +40,7 @@
 use num_complex::Complex64;
 use rayon::prelude::*;
 
-use super::fft::next_fast_len;
+use super::fft::{fft_plan, next_fast_len};
 use super::{FreqGrid, SEED_EVERY, SpectraError, SumMethod, check_grid};
 use crate::simd;
 use crate::timeseries::TimeSeries;
@@ -700,16 +700,6 @@ fn spread_points(g: &Gridder, pts: &[FastPoint]) -> [Vec<Complex64>; 3] {
     g.spread_generic(pts)
 }
 
-/// A cached inverse FFT plan (planning costs as much as a transform of the benchmark sizes).
-fn inverse_fft(len: usize) -> std::sync::Arc<dyn rustfft::Fft<f64>> {
-    static PLANNER: std::sync::OnceLock<std::sync::Mutex<rustfft::FftPlanner<f64>>> =
-        std::sync::OnceLock::new();
-    let planner = PLANNER.get_or_init(|| std::sync::Mutex::new(rustfft::FftPlanner::new()));
-    // A poisoned lock only means another thread panicked while planning; the cache is still usable.
-    let mut guard = planner.lock().unwrap_or_else(|e| e.into_inner());
-    guard.plan_fft_inverse(len)
-}
-
 /// One point of the fast path: positions on the periodic NUFFT domain and strengths.
 struct FastPoint {
     x1: f64,
@@ -768,7 +758,7 @@ fn fast_sums(prep: &Prepared, grid: &FreqGrid, rel_tol: f64) -> Vec<Sums> {
             a
         })
         .expect("a series has at least one point");
-    let fft = inverse_fft(gridder.mr);
+    let fft = fft_plan(gridder.mr, rustfft::FftDirection::Inverse);
     let deconv = gridder.deconvolution(modes, kc);
     let spectra: Vec<Vec<Complex64>> = grids
         .par_iter()

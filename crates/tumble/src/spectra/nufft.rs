@@ -21,11 +21,10 @@
 //! with a factor 4 of margin for the constants, and widened if the computed `max |S|` is smaller.
 
 use num_complex::Complex64;
-use rustfft::FftPlanner;
 
 use super::FreqGrid;
 use super::direct::sin_cos_turns;
-use super::fft::next_fast_len;
+use super::fft::{fft_plan, next_fast_len};
 
 /// Oversampling of the fine grid (its size over the number of modes).
 const OVERSAMPLING: f64 = 2.0;
@@ -125,9 +124,7 @@ fn sum_with_width(tau: &[f64], q: &[f64], grid: &FreqGrid, w: usize) -> Vec<Comp
             fine[(m0 - j).rem_euclid(m as isize) as usize] += base * (down * tj);
         }
     }
-    FftPlanner::<f64>::new()
-        .plan_fft_forward(m)
-        .process(&mut fine);
+    fft_plan(m, rustfft::FftDirection::Forward).process(&mut fine);
 
     let g_scale = (s2 * std::f64::consts::TAU).sqrt();
     (0..n)
