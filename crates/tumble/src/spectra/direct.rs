@@ -69,7 +69,7 @@ pub enum SumMethod {
     Direct,
     /// Non-uniform FFT, O(N + Nf log Nf), with error bound `rel_tol` relative to the largest
     /// `|value|` on the grid (the derived bound of `spectra/nufft.rs`, checked after the transform;
-    /// measured errors are 100-1000x below it). `rel_tol` below [`FAST_MIN_REL_TOL`], or a grid
+    /// measured errors are 100-1000x below it). `rel_tol` below `FAST_MIN_REL_TOL` (1e-11), or a grid
     /// whose values are too small for the kernel to reach that bound, falls back to
     /// [`SumMethod::Direct`].
     Fast { rel_tol: f64 },

@@ -180,7 +180,7 @@ fn local_maxima(grid: &FreqGrid, power: &[f64]) -> Vec<(f64, f64, usize)> {
 /// Strong sidelobes of a spectral window `|W|^2` given on a grid starting at 0 c/d: offsets (c/d,
 /// positive) and powers relative to `W(0)`, strongest first. The main lobe ends at the first local
 /// minimum; sidelobes are the refined local maxima beyond it with relative power at least
-/// [`SIDELOBE_MIN_REL_POWER`], at most [`MAX_SIDELOBES`] of them.
+/// [`SIDELOBE_MIN_REL_POWER`], at most `MAX_SIDELOBES` (16) of them.
 pub fn window_sidelobes(
     grid: &FreqGrid,
     window_power: &[f64],
