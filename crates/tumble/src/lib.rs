@@ -39,6 +39,7 @@ pub mod scattering;
 pub mod scenario;
 pub mod shapes;
 pub mod signatures;
+pub mod simd;
 pub mod spectra;
 pub mod timeseries;
 pub mod tolerances;

@@ -29,7 +29,7 @@ pub struct FftOptions {
 /// Times written with 8 decimals (as the benchmark data) at a 5-minute cadence jitter by up to
 /// 1e-8 d / 3.5e-3 d ≈ 3e-6 of the step; 1e-5 accepts that, and the phase it ignores at the Nyquist
 /// frequency, `pi * 1e-5`, is far below any spectral feature.
-pub const DEFAULT_CADENCE_REL_TOL: f64 = 1e-5;
+pub(crate) const DEFAULT_CADENCE_REL_TOL: f64 = 1e-5;
 
 impl Default for FftOptions {
     fn default() -> Self {
@@ -50,6 +50,39 @@ pub struct PowerSpectrum {
     /// Amplitude (mag) of a sinusoid at that frequency: `2 |X_k| / sum w`, `|X_k| / sum w` at 0 and
     /// at the Nyquist frequency (where the sinusoid and its mirror coincide).
     pub amplitude: Vec<f64>,
+}
+
+/// Smallest `2^a 3^b 5^c >= n` (sizes rustfft handles with its fastest butterflies): the length
+/// of every oversampled NUFFT grid.
+pub(crate) fn next_fast_len(n: usize) -> usize {
+    let mut m = n.max(1);
+    loop {
+        let mut r = m;
+        for p in [2, 3, 5] {
+            while r.is_multiple_of(p) {
+                r /= p;
+            }
+        }
+        if r == 1 {
+            return m;
+        }
+        m += 1;
+    }
+}
+
+/// The complex FFT plan of `len` points in `direction`, from one planner shared by every NUFFT of
+/// the process (planning costs as much as a transform of the benchmark sizes). A planner builds
+/// the same plan for a length whether fresh or cached, so caching changes no bits.
+pub(crate) fn fft_plan(
+    len: usize,
+    direction: rustfft::FftDirection,
+) -> std::sync::Arc<dyn rustfft::Fft<f64>> {
+    static PLANNER: std::sync::OnceLock<std::sync::Mutex<rustfft::FftPlanner<f64>>> =
+        std::sync::OnceLock::new();
+    let planner = PLANNER.get_or_init(|| std::sync::Mutex::new(rustfft::FftPlanner::new()));
+    // A poisoned lock only means another thread panicked while planning; the cache is still usable.
+    let mut guard = planner.lock().unwrap_or_else(|e| e.into_inner());
+    guard.plan_fft(len, direction)
 }
 
 /// The FFT power spectrum of an evenly sampled series (mean subtracted), `0..=` Nyquist.
