@@ -18,7 +18,7 @@ use std::f64::consts::PI;
 use crate::vec3::{self, cross, dot, norm};
 
 /// How far before a table's first epoch an emission time may fall (light time up to ~170 AU).
-pub const LIGHT_TIME_MARGIN_DAYS: f64 = 1.0;
+pub(crate) const LIGHT_TIME_MARGIN_DAYS: f64 = 1.0;
 
 /// Speed of light in AU/day (IAU 2012: c = 299792.458 km/s, 1 AU = 149597870.700 km).
 pub const C_AU_PER_DAY: f64 = 299_792.458 * 86_400.0 / 149_597_870.700;

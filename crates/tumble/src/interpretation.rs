@@ -84,7 +84,7 @@
 //! moments per unit mass by `lambda^2`, and the same periods are met with the same `M^2/2E / I`
 //! (so the same x, k^2 and nutation) and `E, M` scaled by `lambda^2` (the body rates are unchanged).
 //! Only [`SolvedReading::energy_km2_per_day2`] and [`SolvedReading::momentum_km2_per_day`] depend on
-//! it. The solved state's periods must reproduce the input to [`SOLVE_CHECK_REL_TOL`], else the
+//! it. The solved state's periods must reproduce the input to `SOLVE_CHECK_REL_TOL` = 1e-9, else the
 //! reading carries [`Reading::solve_error`] and no state.
 //!
 //! The nutation range is the closed form of `theta` in the reading's convention: with
@@ -123,10 +123,10 @@ use crate::tolerances::RATIO_BOUND_SLACK;
 /// for ratios a few units above the bound (tests/dynamics_properties.rs uses 1e-12); 1e-9 leaves
 /// three decades for states close to the separatrix, where the ratio is logarithmically
 /// insensitive to x, and still flags a solver that returns a wrong root.
-pub const SOLVE_CHECK_REL_TOL: f64 = 1e-9;
+pub(crate) const SOLVE_CHECK_REL_TOL: f64 = 1e-9;
 
 /// Default number of grid values per axis of the shape scan.
-pub const DEFAULT_GRID_POINTS: usize = 25;
+pub(crate) const DEFAULT_GRID_POINTS: usize = 25;
 
 /// Largest accepted `grid_points`: the scan holds up to `grid_points^2` shapes with four bounds each
 /// (400 -> 160 000 shapes, ~20 MB, tens of ms), enough to resolve axis ratios to 0.25 %.

@@ -138,7 +138,7 @@ pub enum InversionError {
 }
 
 /// BIC by which the best model must beat constant magnitudes (the zero points alone).
-pub const MIN_BIC_GAIN_OVER_CONSTANT: f64 = 10.0;
+pub(crate) const MIN_BIC_GAIN_OVER_CONSTANT: f64 = 10.0;
 
 /// What rotates: a tumbler in a mode, or a principal-axis rotator about the short axis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -188,12 +188,12 @@ pub struct ModelParams {
 
 /// Largest fitted `b/a` and `c/b`: away from the spheroids, whose inertia is degenerate for a
 /// tumbler.
-pub const SHAPE_RATIO_MAX: f64 = 0.99;
+pub(crate) const SHAPE_RATIO_MAX: f64 = 0.99;
 /// Default smallest fitted `b/a` and `c/b` ([`InversionOptions::min_axis_ratio`]): away from
 /// needles and sheets, where most asteroids are not ('Oumuamua may be).
 pub const DEFAULT_MIN_AXIS_RATIO: f64 = 0.2;
 /// Largest fitted phase angle, deg (the closed form is ill-conditioned towards 180 deg).
-pub const PHASE_MAX_DEG: f64 = 150.0;
+pub(crate) const PHASE_MAX_DEG: f64 = 150.0;
 
 impl ModelParams {
     /// The spin state (an error when the periods are not admissible for the shape and mode).
@@ -392,7 +392,7 @@ struct FacetLaw {
 }
 
 /// Fewest points the inversion accepts.
-pub const MIN_POINTS: usize = 30;
+pub(crate) const MIN_POINTS: usize = 30;
 
 /// The geometry of an apparition for [`InversionData::with_ephemeris`].
 #[derive(Debug, Clone)]
@@ -994,7 +994,7 @@ pub struct InversionOptions {
     /// Solutions kept within this many noise widths `sqrt(2 nu)` (times the reduced chi^2) of
     /// the best chi^2.
     pub noise_widths: f64,
-    /// Smallest `b/a` and `c/b` fitted (at most [`SHAPE_RATIO_MAX`]).
+    /// Smallest `b/a` and `c/b` fitted (at most `SHAPE_RATIO_MAX` = 0.99).
     pub min_axis_ratio: f64,
     /// The scattering law of the final fits. Lommel-Seeliger is the closed form throughout; any
     /// other law (Lambert, Hapke) is rendered on the facets of a tessellated ellipsoid of
@@ -1006,8 +1006,8 @@ pub struct InversionOptions {
     /// Solutions (best first) given chi^2 profiles of their two periods.
     pub profiled: usize,
     /// When the best fit's reduced chi^2 exceeds this, the search restarts from the best
-    /// [`RESTART_SOLUTIONS`] tumblers' periods and every reading with the same allowed lines
-    /// ([`same_line_pairs`]), with at least [`RESTART_FITS_PER_SEED`] short fits per seed;
+    /// `RESTART_SOLUTIONS` = 2 tumblers' periods and every reading with the same allowed lines
+    /// ([`same_line_pairs`]), with at least `RESTART_FITS_PER_SEED` = 12 short fits per seed;
     /// `None` never restarts.
     pub restart_above_reduced_chi2: Option<f64>,
     pub seed: u64,
@@ -1019,10 +1019,10 @@ pub struct InversionOptions {
 /// that is not an ellipsoid; then the restart only costs time).
 pub const RESTART_REDUCED_CHI2: f64 = 1.5;
 /// Distinct tumbler minima whose periods seed the restart.
-pub const RESTART_SOLUTIONS: usize = 2;
+pub(crate) const RESTART_SOLUTIONS: usize = 2;
 /// Short fits per restart seed, at least (or [`InversionOptions::fits_per_seed`] if more): a
 /// wrong minimum at the right periods is a wrong shape or pole, which more starts reach.
-pub const RESTART_FITS_PER_SEED: usize = 12;
+pub(crate) const RESTART_FITS_PER_SEED: usize = 12;
 
 impl Default for InversionOptions {
     fn default() -> Self {
@@ -1045,8 +1045,8 @@ impl Default for InversionOptions {
 
 /// Points of each period's chi^2 profile: the period held at the best value plus
 /// `j PROFILE_STEP_SIGMAS sigma`, `|j| <= PROFILE_HALF_POINTS`, the rest refitted.
-pub const PROFILE_HALF_POINTS: usize = 4;
-pub const PROFILE_STEP_SIGMAS: f64 = 1.0;
+pub(crate) const PROFILE_HALF_POINTS: usize = 4;
+pub(crate) const PROFILE_STEP_SIGMAS: f64 = 1.0;
 
 impl InversionOptions {
     pub fn validate(&self) -> Result<(), InversionError> {
@@ -1339,7 +1339,7 @@ pub fn alternative_seeds(
 }
 
 /// Largest integer coefficient of the bases of [`same_line_pairs`].
-pub const SAME_LINE_MAX_COEFFICIENT: i64 = 1;
+pub(crate) const SAME_LINE_MAX_COEFFICIENT: i64 = 1;
 
 /// The readings `(mode, f_phi_L, f_psi)`, in either mode, whose allowed lines are the same set of
 /// frequencies as those of `(mode, f_phi_cpd, f_psi_cpd)`, the reading itself first.
@@ -1352,7 +1352,7 @@ pub const SAME_LINE_MAX_COEFFICIENT: i64 = 1;
 /// lines: LAM `(u, v / 2)`, SAM `((u + v) / 2, (u - v) / 2)`. A spectrum cannot tell these apart
 /// (in a LAM, `(f_phi, f_psi)` and `(f_phi, f_psi + f_phi / 2)` have the same lines); their
 /// amplitudes, which the physical model predicts, can. Coefficients up to
-/// [`SAME_LINE_MAX_COEFFICIENT`] in size, both frequencies positive, `f_psi` at least half a cycle
+/// `SAME_LINE_MAX_COEFFICIENT` = 1 in size, both frequencies positive, `f_psi` at least half a cycle
 /// over the span.
 pub fn same_line_pairs(
     mode: Mode,
@@ -1394,13 +1394,13 @@ pub fn same_line_pairs(
 }
 
 /// Largest integer coefficient of the lattice seeds ([`lattice_seeds`]).
-pub const LATTICE_SEED_MAX_COEFFICIENT: i64 = 2;
+pub(crate) const LATTICE_SEED_MAX_COEFFICIENT: i64 = 2;
 
 /// Seeds from the blind analysis's best two-period fit `(f1, f2)` read every small way: each
 /// `(f_phi_L, f_psi)` a basis of the lattice `<f1, f2>` or of a lattice of index 2 next to it,
 /// that is
 /// - `(a f1 + b f2, c f1 + d f2)` with integer coefficients up to
-///   [`LATTICE_SEED_MAX_COEFFICIENT`] in size and `|ad - bc|` of 1 or 2 (the lattice, or an
+///   `LATTICE_SEED_MAX_COEFFICIENT` = 2 in size and `|ad - bc|` of 1 or 2 (the lattice, or an
 ///   index-2 sublattice: `f2` may be a harmonic or a sum the fit took for a base frequency);
 /// - `((a f1 + b f2) / 2, (c f1 + d f2) / 2)` with `|a|, |b|, |c|, |d| <= 2` and `|ad - bc| = 2`
 ///   (an index-2 superlattice: a line at half a base frequency, as `f_psi` in `2 f_phi + 2 f_psi`

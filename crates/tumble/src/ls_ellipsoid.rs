@@ -90,7 +90,7 @@
 //!   error near -1) is off by 8e-11 relative at 179 deg, 6e-8 at 179.9 deg and 1e-3 at
 //!   179.999 deg (against 40-digit mpmath); the form here by under 2e-16. Here `cos^2(alpha'/2) =
 //!   |e0' + e'|^2/4` and `H(x)` are positive factors; `h(x) = x - (1 - x^2) atanh x` itself
-//!   cancels for small x, so `H` is summed from its series below [`SERIES_MAX_X`]. At exactly
+//!   cancels for small x, so `H` is summed from its series below `SERIES_MAX_X` = 0.5. At exactly
 //!   opposite vectors `I = 0`. The remaining error there is the problem's own conditioning:
 //!   directions rounded to eps fix `cos(alpha'/2)` only to ~eps absolute.
 //! - The spec names `lambda_s -> 0` only at zero phase; it also happens at `alpha' -> pi` when
@@ -99,7 +99,7 @@
 //! - **Units of the flux**: `render` gives `(w/4 pi) I / (d_sun d_obs)^2` (distances in AU, 1 for
 //!   a fixed geometry): the spec's `/Delta^2` misses the heliocentric distance, and this project's
 //!   Lommel-Seeliger law has no phase function `P(alpha)` (it is 1).
-//! - **Cost**: five square roots, one logarithm (none below [`SERIES_MAX_X`]), ten divisions and
+//! - **Cost**: five square roots, one logarithm (none below `SERIES_MAX_X` = 0.5), ten divisions and
 //!   some 60 other flops; no `atan2` and no angle at all.
 //!
 //! # Gradient
@@ -138,13 +138,13 @@ use crate::vec3::{dot, norm};
 /// The direct `h(x) = x - (1 - x^2) atanh x` loses the factor `x/h(x)`, 5.7 at `x = 1/2`
 /// (under 3 bits), growing like `3/(2 x^2)` below; the series in `y = x^2 <= 1/4` converges
 /// geometrically (see [`SERIES_TERMS`]). Only phase angles near 180 deg with `T0 ~ T` reach it.
-pub const SERIES_MAX_X: f64 = 0.5;
+pub(crate) const SERIES_MAX_X: f64 = 0.5;
 
 /// Terms of both series. Their coefficients decrease, so at `y <= 1/4` the remainder after
 /// n terms is below the next coefficient times `y^n/(1 - y)`: for `H` (coefficients
 /// `2/((2k-1)(2k+1))`, value >= 2/3) that is 3e-19 relative after 26 terms, and for `H'/x`
 /// (coefficients `4(j+1)/((2j+3)(2j+5))`, value >= 4/15) 3.8e-17 relative, below eps/4.
-pub const SERIES_TERMS: usize = 26;
+pub(crate) const SERIES_TERMS: usize = 26;
 
 /// `H(x) = sum_k H_SERIES[k] x^(2k)`.
 const H_SERIES: [f64; SERIES_TERMS] = {

@@ -21,8 +21,8 @@
 //! reference). [`RenderPath::Fast`] lays the facets out as arrays (normals, areas), specialises
 //! the Lambert and Lommel-Seeliger sums into lane-parallel loops that the compiler vectorises
 //! (for the instruction set of [`crate::simd::isa`]: AVX-512 or AVX2 with FMA where the CPU has
-//! them), and runs times in parallel. For Hapke at a constant phase angle of at least [`TABLE_MIN_PHASE_RAD`] the fast path
-//! tabulates `g = r/mu0` on a [`TABLE_SIZE`]^2 grid over (mu0, mu) once per run and interpolates it
+//! them), and runs times in parallel. For Hapke at a constant phase angle of at least `TABLE_MIN_PHASE_RAD` the fast path
+//! tabulates `g = r/mu0` on a `TABLE_SIZE` = 512^2 grid over (mu0, mu) once per run and interpolates it
 //! bilinearly ([`TABULATED_REL_TOL`] bounds the flux error against the exact path, measured in
 //! `tests/rendering_lightcurves.rs`); with a time-varying or smaller phase angle it takes the exact
 //! route (in parallel over times).
@@ -159,7 +159,7 @@ enum Kernel {
 }
 
 /// Grid size of the reflectance table of the fast path (per axis, nodes at k/(N-1)).
-pub const TABLE_SIZE: usize = 512;
+pub(crate) const TABLE_SIZE: usize = 512;
 
 /// Relative flux error of the tabulated path against the exact one. Bilinear interpolation of a
 /// smooth g has error h^2 |g''|/8 with h = 1/(N-1); but at phase angle alpha every lit, visible facet
@@ -167,12 +167,12 @@ pub const TABLE_SIZE: usize = 512;
 /// kink of Hapke's roughness branches), and cells straddling the band's edges interpolate towards
 /// values of geometrically impossible (mu0, mu) pairs. The error therefore grows like h/alpha at
 /// small phase. Measured (N = 512, C- and S-type, LAM and SAM lightcurves): 6.6e-5 at 0.5 deg,
-/// 3.7e-5 at 1 deg, 2.0e-5 at 2 deg, <= 5e-6 from 10 to 80 deg. Below [`TABLE_MIN_PHASE_RAD`] the
+/// 3.7e-5 at 1 deg, 2.0e-5 at 2 deg, <= 5e-6 from 10 to 80 deg. Below `TABLE_MIN_PHASE_RAD` the
 /// fast path uses the exact route.
 pub const TABULATED_REL_TOL: f64 = 1e-4;
 
 /// Smallest phase angle (rad) at which the fast path tabulates the law (0.5 deg).
-pub const TABLE_MIN_PHASE_RAD: f64 = 0.5 * std::f64::consts::PI / 180.0;
+pub(crate) const TABLE_MIN_PHASE_RAD: f64 = 0.5 * std::f64::consts::PI / 180.0;
 
 /// `g(mu0, mu) = r(mu0, mu)/mu0` on a grid at one phase angle.
 struct ReflectanceTable {

@@ -139,7 +139,7 @@ pub const MISFIT_FLOOR_FRACTION: f64 = 0.25;
 
 /// Largest accepted `max_n`, `max_m`: the candidate list has `(2 max_n + 1)(2 max_m + 1)` entries
 /// and beyond this order a combination explains any frequency by accident.
-pub const MAX_ORDER: i32 = 64;
+pub(crate) const MAX_ORDER: i32 = 64;
 
 /// The two independent component frequencies, L-convention: `f_phi_S = f_phi_L + f_psi` (eq 10).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]

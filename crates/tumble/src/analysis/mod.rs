@@ -18,7 +18,7 @@
 //! short of what the ellipsoid shows), are each read by [`crate::interpretation::interpret`].
 //! Readings that are inadmissible for every shape of the range, or that need a term a triaxial
 //! ellipsoid cannot produce, are dropped; the rest are the same physical state whenever their
-//! mode, `P_phi_L` and `P_psi` agree (to [`SAME_READING_REL`]), and are merged.
+//! mode, `P_phi_L` and `P_psi` agree (to `SAME_READING_REL` = 1e-6), and are merged.
 
 mod rank;
 pub mod summary;
@@ -26,10 +26,10 @@ pub mod summary;
 pub use summary::{Published, Source, Study, Summary, study, summarize};
 
 pub use rank::{
-    CommonLines, HALF_LINE_SNR, INDISTINGUISHABLE_DCHI2, MisfitDetail, RankOptions,
-    SUPERLATTICE_PENALTY, plausible, state_misfit,
+    CommonLines, INDISTINGUISHABLE_DCHI2, MisfitDetail, RankOptions, plausible, state_misfit,
 };
 
+use rank::{HALF_LINE_SNR, SUPERLATTICE_PENALTY};
 use rayon::prelude::*;
 
 use crate::fitting::{self, Analysis, FitData, FitError, SearchOptions};
@@ -39,7 +39,7 @@ use crate::progress::Progress;
 
 /// Two readings are one state when mode agrees and `P_phi_L`, `P_psi` agree to this (relative):
 /// readings of one lattice differ by integer combinations, i.e. by far more than this.
-pub const SAME_READING_REL: f64 = 1e-6;
+pub(crate) const SAME_READING_REL: f64 = 1e-6;
 
 /// Options of [`analyze`].
 #[derive(Debug, Clone, PartialEq)]
@@ -148,12 +148,12 @@ pub enum Verdict {
 
 /// Polynomial degree of the nightly-trend null model of relative photometry (offset, slope,
 /// curvature: what a period much longer than a block leaves within it).
-pub const TREND_DEGREE: usize = 2;
+pub(crate) const TREND_DEGREE: usize = 2;
 
 /// A fit counts as poor when its reduced chi-square, after the red-noise factor, exceeds this
 /// (data with errors): the residuals are larger than both the quoted errors and correlated noise
 /// explain, so the model misses signal.
-pub const POOR_FIT_REDUCED_CHI2: f64 = 2.0;
+pub(crate) const POOR_FIT_REDUCED_CHI2: f64 = 2.0;
 
 /// The result of [`analyze`].
 #[derive(Debug, Clone, serde::Serialize)]
@@ -347,7 +347,7 @@ pub struct AlternativeOptions {
 }
 
 /// The default [`AlternativeOptions::forbidden_power_max`].
-pub const ALTERNATIVE_FORBIDDEN_POWER_MAX: f64 = 0.25;
+pub(crate) const ALTERNATIVE_FORBIDDEN_POWER_MAX: f64 = 0.25;
 
 impl Default for AlternativeOptions {
     fn default() -> Self {
@@ -364,9 +364,9 @@ impl Default for AlternativeOptions {
 /// adopted lattice's. The neighbours, in this order:
 /// - the leading two-period candidates after the best;
 /// - the conditional scans: each adopted frequency held while the other runs over the searched
-///   range (up to [`CONDITIONAL_SCAN_REACH`] times the larger one) in steps of
-///   `1/(`[`CONDITIONAL_SCAN_STEPS_PER_RESOLUTION`]` T)`, a linear fit of order
-///   [`CONDITIONAL_SCAN_ORDER`] at each step, and the best BIC minima (at least `1/T` apart) kept:
+///   range (up to `CONDITIONAL_SCAN_REACH` = 3.0 times the larger one) in steps of
+///   1/(`CONDITIONAL_SCAN_STEPS_PER_RESOLUTION` T), with that constant 4.0, a linear fit of order
+///   `CONDITIONAL_SCAN_ORDER` = 4 at each step, and the best BIC minima (at least `1/T` apart) kept:
 ///   one frequency of the adopted pair is often right (the strongest lines fix it) while the
 ///   search paired it with an alias of the other;
 /// - the pairs of the strongest prewhitened lines (a pair that spans an index-2 sublattice of
@@ -799,7 +799,7 @@ fn rename_bases(description: &str, label: &str) -> String {
     format!("{description} [basis {label}]")
 }
 
-/// Whether two readings are one state (mode, and both periods to [`SAME_READING_REL`]).
+/// Whether two readings are one state (mode, and both periods to `SAME_READING_REL` = 1e-6).
 pub fn same_state(a: &Reading, b: &Reading) -> bool {
     let close = |x: f64, y: f64| (x - y).abs() <= SAME_READING_REL * x.abs().max(y.abs());
     a.mode == b.mode && close(a.p_phi_l_days, b.p_phi_l_days) && close(a.p_psi_days, b.p_psi_days)

@@ -50,25 +50,25 @@ use crate::ls_ellipsoid::ls_integral_km2;
 pub const INDISTINGUISHABLE_DCHI2: f64 = 4.0;
 /// Range of the free amplitude scale (what the grid of shapes and aspects and the
 /// Lommel-Seeliger model cannot match: Lambert and Hapke bodies have larger amplitudes).
-pub const SCALE_RANGE: f64 = 2.0;
+pub(crate) const SCALE_RANGE: f64 = 2.0;
 /// Floor of a predicted line's width, relative to the strongest predicted line (what a smooth
 /// ellipsoid model leaves out: facets, albedo variegation, a slightly tilted inertia frame).
-pub const MODEL_FLOOR: f64 = 0.05;
+pub(crate) const MODEL_FLOOR: f64 = 0.05;
 /// Highest order of the lattice points in the common line set.
-pub const COMMON_ORDER: i64 = 6;
+pub(crate) const COMMON_ORDER: i64 = 6;
 /// Highest order (in units of the half basis) of the half-lattice points.
-pub const COMMON_HALF_ORDER: i64 = 3;
+pub(crate) const COMMON_HALF_ORDER: i64 = 3;
 /// Misfit added to a reading of an index-2 superlattice of the term lattice when no half-lattice
 /// line is detected (Occam: the reading needs every one of its extra lines to be below detection);
 /// the BIC's "very strong" threshold.
-pub const SUPERLATTICE_PENALTY: f64 = 10.0;
+pub(crate) const SUPERLATTICE_PENALTY: f64 = 10.0;
 /// A half-lattice line counts as detected at this many standard errors.
-pub const HALF_LINE_SNR: f64 = 4.0;
+pub(crate) const HALF_LINE_SNR: f64 = 4.0;
 /// Lines of the common set are at least this many resolution elements apart (closer lines are
 /// one line over the span, and the fit of the pair is ill-conditioned).
-pub const COMMON_MIN_SEPARATION_RESOLUTIONS: f64 = 1.0;
+pub(crate) const COMMON_MIN_SEPARATION_RESOLUTIONS: f64 = 1.0;
 /// At most one line per this many points (the fit has two coefficients per line).
-pub const COMMON_POINTS_PER_LINE: usize = 6;
+pub(crate) const COMMON_POINTS_PER_LINE: usize = 6;
 
 /// Options of the ranking.
 #[derive(Debug, Clone, PartialEq)]
@@ -290,7 +290,7 @@ pub struct MisfitDetail {
     pub phase_deg: f64,
     pub sun_position_angle_deg: f64,
     pub scale: f64,
-    /// Per common line (see [`LineComparison`]).
+    /// Per common line (see `LineComparison`).
     pub lines: Vec<LineComparison>,
 }
 
@@ -306,7 +306,7 @@ const LABEL_MAX_N: i64 = 8;
 const LABEL_MAX_M: i64 = 16;
 
 /// Whether a state can plausibly make the data's strongest lines: each of the
-/// [`PLAUSIBLE_LINES`] strongest detected common lines must be one of the state's allowed lines of
+/// `PLAUSIBLE_LINES` = 3 strongest detected common lines must be one of the state's allowed lines of
 /// low order in the convention where psi circulates (the limits below). An ellipsoid puts its
 /// power into low orders (the long axis at `2 f_phi`, the roll at `2 f_psi`, and their near
 /// combinations); a reading that needs a high harmonic for one of the strongest lines is not worth
@@ -346,12 +346,12 @@ pub fn plausible(common: &CommonLines, mode: Mode, p_phi_l_days: f64, p_psi_days
 /// Strongest lines checked by [`plausible`], their detection threshold and the largest orders:
 /// the strongest line within `|n| <= 2`, `|m| <= 4` (the long axis's `2 f_phi`, the roll's
 /// `2 f_psi`, their sums, or `f_phi` at a large phase angle), the next ones within 4 and 8.
-pub const PLAUSIBLE_LINES: usize = 3;
-pub const PLAUSIBLE_SNR: f64 = 5.0;
-pub const PLAUSIBLE_FIRST_MAX_N: i32 = 2;
-pub const PLAUSIBLE_FIRST_MAX_M: i32 = 4;
-pub const PLAUSIBLE_MAX_N: i32 = 4;
-pub const PLAUSIBLE_MAX_M: i32 = 8;
+pub(crate) const PLAUSIBLE_LINES: usize = 3;
+pub(crate) const PLAUSIBLE_SNR: f64 = 5.0;
+pub(crate) const PLAUSIBLE_FIRST_MAX_N: i32 = 2;
+pub(crate) const PLAUSIBLE_FIRST_MAX_M: i32 = 4;
+pub(crate) const PLAUSIBLE_MAX_N: i32 = 4;
+pub(crate) const PLAUSIBLE_MAX_M: i32 = 8;
 
 /// The `(n_L, m_L)` of each common line under a state: the combination `n f_phi_L + m f_psi`
 /// equal to the line's frequency (to rounding: both are exact combinations of the fitted bases),

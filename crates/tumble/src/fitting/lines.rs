@@ -6,8 +6,8 @@
 //! The strongest peak of the generalised Lomb-Scargle periodogram of the residuals is taken as a
 //! line; its frequency is refined on a fine local grid of the joint fit; all lines found so far and
 //! the free zero points are fitted together (linear least squares at fixed frequencies), and the
-//! residuals go round again. It stops at [`MAX_LINES`] lines or when the new line's amplitude is
-//! below [`MIN_LINE_SNR`] standard errors. This finds lines a periodogram of the raw data hides
+//! residuals go round again. It stops at `MAX_LINES` = 10 lines or when the new line's amplitude is
+//! below `MIN_LINE_SNR` = 4.5 standard errors. This finds lines a periodogram of the raw data hides
 //! under the sidelobes of a strong one, and it works from the data's span and cadence alone.
 //!
 //! # Relations
@@ -17,7 +17,7 @@
 //! superlattices of `span(nu_a, nu_b)` of index `d = 1..=MAX_RELATION_INDEX` (duals of the
 //! sublattices of `Z^2` of index d, in Hermite normal form). Each candidate is reduced so that
 //! `nu_a` and `nu_b` have small coefficients, and every other line is tested as a lattice point of
-//! order at most [`MAX_RELATION_ORDER`] within its frequency tolerance. A candidate is scored by the
+//! order at most `MAX_RELATION_ORDER` = 6 within its frequency tolerance. A candidate is scored by the
 //! description length it saves: a line explained at order `o` costs `2 ln(2 o + 1)` nats (which
 //! combination) instead of `ln(range / (2 tol))` (where it is), so dense lattices and high orders,
 //! which explain anything by chance, gain nothing. The best few candidates seed the Fourier fits.
@@ -35,15 +35,15 @@ use crate::spectra::{
 use crate::timeseries::TimeSeries;
 
 /// Most lines prewhitened.
-pub const MAX_LINES: usize = 10;
+pub(crate) const MAX_LINES: usize = 10;
 /// A line is kept while its amplitude is at least this many standard errors (from the covariance
 /// of the joint fit with the zero points, about `sigma sqrt(2/N)` for an isolated line in white
 /// noise); 4.5 keeps the false-alarm rate per line below ~1e-4 over ~1e4 independent frequencies.
-pub const MIN_LINE_SNR: f64 = 4.5;
+pub(crate) const MIN_LINE_SNR: f64 = 4.5;
 /// Largest index of a relation lattice over the span of two lines.
-pub const MAX_RELATION_INDEX: i64 = 4;
+pub(crate) const MAX_RELATION_INDEX: i64 = 4;
 /// Largest order `|j| + |k|` of a line in a relation lattice's reduced basis.
-pub const MAX_RELATION_ORDER: i64 = 6;
+pub(crate) const MAX_RELATION_ORDER: i64 = 6;
 /// Window aliases tried per line in the relation search (the strongest sidelobes, each sign).
 const RELATION_ALIASES: usize = 2;
 /// Lines whose pairs generate relation candidates (the strongest).

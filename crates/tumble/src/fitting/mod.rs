@@ -424,8 +424,8 @@ impl FitData {
     /// The default highest frequency of a search: the pseudo-Nyquist frequency
     /// `1/(2 typical cadence)` (uneven sampling carries information beyond it, but a lightcurve
     /// sampled at that cadence does not resolve a line above it within a night); for a series
-    /// longer than [`SINGLE_NIGHT_MAX_SPAN_DAYS`] at most [`MULTI_NIGHT_FMAX_CPD`]; and at least
-    /// [`AUTO_FMAX_MIN_RESOLUTIONS`] resolution elements `1/T`.
+    /// longer than `SINGLE_NIGHT_MAX_SPAN_DAYS` = 1.5 at most `MULTI_NIGHT_FMAX_CPD` = 100.0; and at least
+    /// `AUTO_FMAX_MIN_RESOLUTIONS` = 20.0 resolution elements `1/T`.
     pub fn auto_fmax_cpd(&self) -> f64 {
         let floor = AUTO_FMAX_MIN_RESOLUTIONS / self.span_days;
         let nyquist = match self.typical_cadence_days() {
@@ -441,7 +441,7 @@ impl FitData {
     }
 
     /// Lowest frequency of a two-period series' term, c/d: with free zero points, a sinusoid
-    /// completing less than [`TERM_MIN_BLOCK_CYCLES`] of a cycle over the longest block is, within
+    /// completing less than `TERM_MIN_BLOCK_CYCLES` = 1.0 / 6.0 of a cycle over the longest block is, within
     /// every block, an offset plus a slight slope, so its column is nearly degenerate with the zero
     /// points and its amplitude trades off against them (a spurious large term at a slow
     /// combination frequency). Such terms are left out of the design; 0 without fitted blocks.
@@ -495,25 +495,25 @@ impl FitData {
 
 /// The automatic highest frequency is at least this many resolution elements `1/T` (sparse data
 /// with one point per night would otherwise get a range below its own resolution).
-pub const AUTO_FMAX_MIN_RESOLUTIONS: f64 = 20.0;
+pub(crate) const AUTO_FMAX_MIN_RESOLUTIONS: f64 = 20.0;
 
 /// Fewest cycles over the longest fitted block of a two-period term kept in the design
 /// ([`FitData::min_term_cpd`]); half the third of a cycle that a base frequency must complete.
-pub const TERM_MIN_BLOCK_CYCLES: f64 = 1.0 / 6.0;
+pub(crate) const TERM_MIN_BLOCK_CYCLES: f64 = 1.0 / 6.0;
 
 /// A series up to this long is one night's run, searched up to its pseudo-Nyquist frequency
 /// (fast rotators: 2008 TC3 spun in 97 s).
-pub const SINGLE_NIGHT_MAX_SPAN_DAYS: f64 = 1.5;
+pub(crate) const SINGLE_NIGHT_MAX_SPAN_DAYS: f64 = 1.5;
 
 /// Default upper end of the search for a series of several nights, c/d: a double-peaked
 /// lightcurve with a period down to 29 min. A faster rotator is resolved within one night, while
 /// the pseudo-Nyquist range of multi-night photometry holds sampling artefacts (the Ceres ALCDEF
 /// file has a strong one at 375 c/d, where a 3.8-min "period" would otherwise win).
-pub const MULTI_NIGHT_FMAX_CPD: f64 = 100.0;
+pub(crate) const MULTI_NIGHT_FMAX_CPD: f64 = 100.0;
 
 /// Fewest bins a bin size of [`Fit::red_noise_beta`] must have: the RMS of 8 bin means is known
 /// to about 25%, enough for a factor that only inflates errors.
-pub const RED_NOISE_MIN_BINS: usize = 8;
+pub(crate) const RED_NOISE_MIN_BINS: usize = 8;
 
 /// A Fourier term: frequency `j f1 + k f2` (`k = 0` in a single-period series).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
@@ -683,7 +683,7 @@ impl Fit {
     /// (2008): the residuals, normalised to unit variance (`r sqrt(w) / sqrt(reduced chi2)`), are
     /// averaged in bins of `n = 2, 4, 8, ...` consecutive points within each block; for white noise
     /// the RMS of the bin means is `sqrt(M/(M - 1)) / sqrt(n)` over `M` bins, and `beta` is the
-    /// mean over the bin sizes (with at least [`RED_NOISE_MIN_BINS`] bins each) of the measured
+    /// mean over the bin sizes (with at least `RED_NOISE_MIN_BINS` = 8 bins each) of the measured
     /// RMS over that, floored at 1. The covariance of a least-squares fit assumes independent
     /// errors; residuals that stay correlated over many points (seeing, extinction, an imperfect
     /// model) make its standard errors too small by about `beta`.
@@ -880,7 +880,7 @@ fn dress(data: &FitData, layout: &Layout, r: model::Refined, order: usize, refin
 /// The lattice of `(j, k)` the data support for a two-period fit (an integer basis in the fit's
 /// coordinates, columns): the fit's own `Z^2`, or the index-2 sublattice (`j` even, `k` even or
 /// `j + k` even) whose terms alone give a lower BIC, repeated while it does (at most
-/// [`MAX_SUBLATTICE_STEPS`] times). A fit whose basis is finer than the lightcurve's lattice (a
+/// `MAX_SUBLATTICE_STEPS` = 2 times). A fit whose basis is finer than the lightcurve's lattice (a
 /// base at half a true frequency, which can fit better at a given order by reaching more of the
 /// lattice along one direction) spends its odd terms on nothing, and the BIC says so. `None` for
 /// a single-period fit.
@@ -927,7 +927,7 @@ pub fn supported_lattice(data: &FitData, fit: &Fit) -> Option<crate::lattice::IB
 }
 
 /// Index-2 steps of [`supported_lattice`] (index up to 4).
-pub const MAX_SUBLATTICE_STEPS: usize = 2;
+pub(crate) const MAX_SUBLATTICE_STEPS: usize = 2;
 
 /// The null model of relative photometry: within each block with a free zero point, a polynomial
 /// of degree `degree` in time (smooth nightly trends, which is all a period much longer than a

@@ -584,7 +584,7 @@ pub fn analyze(
 /// (0.126, 0.135)/h of Fraser et al. (2018) is one. Measured on the reduced harness (100 cases,
 /// seed 1): 0.5 finds the true lattice in 70% of the strong tumblers, 1.0 in 72%, 1.5 in 68%, one
 /// case apart of about 50 (a 2% step), within the noise of the measurement.
-pub const SEARCH_MIN_COMBINATION_RESOLUTIONS: f64 = FIT_MIN_COMBINATION_RESOLUTIONS;
+pub(crate) const SEARCH_MIN_COMBINATION_RESOLUTIONS: f64 = FIT_MIN_COMBINATION_RESOLUTIONS;
 
 /// Leading candidates compared at their best order up to `max_order`.
 const HIGH_ORDER_CANDIDATES: usize = 4;
@@ -606,7 +606,7 @@ fn searchable_basis(g: [f64; 2], fmin: f64, min_comb: f64, order: usize) -> Opti
 }
 
 /// Most grid points a global scan may evaluate (about a minute of work for 300 points).
-pub const GLOBAL_SCAN_MAX_EVALUATIONS: usize = 2_000_000;
+pub(crate) const GLOBAL_SCAN_MAX_EVALUATIONS: usize = 2_000_000;
 /// Step of the global scan, in `1/T`: a chi-square minimum of the two-period series is about
 /// `1/T` wide in each frequency, so four steps per width find every one.
 const GLOBAL_STEP_RESOLUTIONS: f64 = 0.25;

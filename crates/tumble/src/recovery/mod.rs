@@ -22,7 +22,7 @@
 //! - **periods**: the state's energy is scaled so that the slower base, `max(P_phi_L, P_psi)`,
 //!   completes a log-uniform number of cycles over the span (1.5-8 for a night, 3-40 for a week,
 //!   4-40 for a campaign); a draw whose fastest line `2/P_phi_S` is sampled by fewer than
-//!   [`MIN_FRAMES_PER_FAST_CYCLE`] frames is redrawn.
+//!   `MIN_FRAMES_PER_FAST_CYCLE` = 6.0 frames is redrawn.
 //!
 //! The lightcurve is rendered from a tessellated ellipsoid (`Mesh::ellipsoid`) with
 //! [`crate::rendering::render`].
@@ -33,9 +33,9 @@
 //! - (ii) the top two-period candidate's `(f1, f2)` generate the true lattice `(f_phi_L, f_psi)`
 //!   or the sublattice a triaxial ellipsoid allows (LAM `(f_phi_L, 2 f_psi)`, SAM
 //!   `(f_phi_S, 2 f_psi)`): each frequency is an integer combination of the true bases within
-//!   [`LATTICE_TOL_SIGMAS`] standard errors (plus [`LATTICE_TOL_RESOLUTIONS`]`/T`), with a
+//!   `LATTICE_TOL_SIGMAS` = 5.0 standard errors (plus `LATTICE_TOL_RESOLUTIONS` = 0.05`/T`), with a
 //!   determinant of 1, or of 2 on the allowed sublattice;
-//! - (iii) the rank of the true reading (mode, `P_phi_L` and `P_psi` within [`READING_REL_TOL`])
+//! - (iii) the rank of the true reading (mode, `P_phi_L` and `P_psi` within `READING_REL_TOL` = 0.01)
 //!   among [`crate::analysis::Report::readings_ranked`];
 //! - (iv) controls: a single period kept.
 //!
@@ -45,7 +45,7 @@
 //! true lines are the exact Fourier content of the rendered body on the (phi, psi) torus
 //! ([`crate::content::torus_content`]). Each line's amplitude error is what the data give it: the
 //! covariance of a weighted linear least-squares fit at the observed times, with the true noise,
-//! of the [`SNR_DESIGN_LINES`] strongest lines together and the zero points the analysis fits
+//! of the `SNR_DESIGN_LINES` = 24 strongest lines together and the zero points the analysis fits
 //! (so unresolved lines and lines absorbed by nightly zero points get a low SNR). Lines are taken
 //! by decreasing SNR until their integer span is the lattice the ellipsoid allows; the last one
 //! taken is the weakest needed line. For a control it is the second harmonic of the rotation.
@@ -53,8 +53,8 @@
 mod summary;
 
 pub use summary::{
-    Bin, HEADLINE_SNR, PatternSummary, Rate, RecognitionCurve, SnrCurve, Summary,
-    logistic_snr_curve, recognition_curves, snr_curve, summarize,
+    Bin, PatternSummary, Rate, RecognitionCurve, SnrCurve, Summary, logistic_snr_curve,
+    recognition_curves, snr_curve, summarize,
 };
 
 use std::f64::consts::PI;
@@ -77,29 +77,29 @@ use crate::scattering::{HapkeParams, ScatteringLaw};
 use crate::shapes::Mesh;
 
 /// Range of the state variable x drawn for tumblers.
-pub const X_MIN: f64 = 0.01;
-pub const X_MAX: f64 = 0.99;
+pub(crate) const X_MIN: f64 = 0.01;
+pub(crate) const X_MAX: f64 = 0.99;
 /// A draw is redrawn when its fastest line `2/P_phi_S` gets fewer frames per cycle than this
 /// (about three per half cycle: below it the line is barely sampled within a night).
-pub const MIN_FRAMES_PER_FAST_CYCLE: f64 = 6.0;
+pub(crate) const MIN_FRAMES_PER_FAST_CYCLE: f64 = 6.0;
 /// Redraws of the period scale, then of the whole state, before a case is accepted as it is.
 const MAX_REDRAWS: usize = 40;
 /// A true reading's `P_phi_L` and `P_psi` must match to this (relative).
-pub const READING_REL_TOL: f64 = 0.01;
+pub(crate) const READING_REL_TOL: f64 = 0.01;
 /// Lattice test: a fitted frequency is an integer combination of the true bases within this many
 /// standard errors ...
-pub const LATTICE_TOL_SIGMAS: f64 = 5.0;
+pub(crate) const LATTICE_TOL_SIGMAS: f64 = 5.0;
 /// ... plus this fraction of the resolution `1/T` (for fits whose errors are underestimated).
-pub const LATTICE_TOL_RESOLUTIONS: f64 = 0.05;
+pub(crate) const LATTICE_TOL_RESOLUTIONS: f64 = 0.05;
 /// Largest coefficient of a fitted base in the true bases.
-pub const LATTICE_MAX_COEF: i64 = 12;
+pub(crate) const LATTICE_MAX_COEF: i64 = 12;
 /// Lines fitted together for the SNR of each line.
-pub const SNR_DESIGN_LINES: usize = 24;
+pub(crate) const SNR_DESIGN_LINES: usize = 24;
 /// Torus sampling of the true lines. A facet sum is only piecewise smooth (facets cross the
 /// terminator and the limb), so its coefficients decay algebraically, not geometrically: the grid
 /// is converged to 1e-4 of the strongest line, ten times below the weakest line that matters
 /// (an SNR of 1 at 0.005 mag noise is ~1e-4 mag for 2000 points against lines of ~0.1-1 mag).
-pub const TRUTH_CONTENT: ContentOptions = ContentOptions {
+pub(crate) const TRUTH_CONTENT: ContentOptions = ContentOptions {
     n_phi: 32,
     n_psi: 64,
     max_samples: 512,
@@ -108,7 +108,7 @@ pub const TRUTH_CONTENT: ContentOptions = ContentOptions {
 };
 /// Facets of the rendered ellipsoid: `8 n^2` (n = 12: 1152 facets, flux error ~1e-3 relative,
 /// below the smallest noise drawn).
-pub const MESH_RESOLUTION: usize = 12;
+pub(crate) const MESH_RESOLUTION: usize = 12;
 
 /// How the body is observed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
@@ -466,7 +466,7 @@ impl Observation {
 }
 
 /// Fraction of frames lost at random.
-pub const FRAME_LOSS: f64 = 0.1;
+pub(crate) const FRAME_LOSS: f64 = 0.1;
 
 /// Render and observe a case.
 pub fn observe(case: &Case) -> Result<Observation, String> {
@@ -546,7 +546,7 @@ pub struct TrueLine {
 /// The true lines of a case and the weakest needed one.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Truth {
-    /// Strongest first (at most [`SNR_DESIGN_LINES`]).
+    /// Strongest first (at most `SNR_DESIGN_LINES` = 24).
     pub lines: Vec<TrueLine>,
     /// SNR of the weakest line needed for the allowed lattice (0 if the lines cannot give it).
     pub weakest_needed_snr: f64,

@@ -12,10 +12,10 @@
 use super::{CaseResult, LatticeMatch, Pattern, Photometry};
 
 /// z of a two-sided 95% interval.
-pub const Z95: f64 = 1.959_963_984_540_054;
+pub(crate) const Z95: f64 = 1.959_963_984_540_054;
 
 /// The SNR above which a tumbler counts as "well measured" for the headline rates.
-pub const HEADLINE_SNR: f64 = 10.0;
+pub(crate) const HEADLINE_SNR: f64 = 10.0;
 
 /// A fraction with its Wilson 95% interval.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]

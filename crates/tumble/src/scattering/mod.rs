@@ -81,9 +81,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use serde::{Deserialize, Serialize};
 
-pub use quadrature::{
-    DISK_NODES, disk_integrated_phase_function, disk_integrated_phase_function_with_nodes,
-};
+pub use quadrature::{disk_integrated_phase_function, disk_integrated_phase_function_with_nodes};
 
 /// Errors of scattering-law parameters; each names the offending parameter.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -8,7 +8,7 @@ use super::ScatteringLaw;
 /// own panel edge, 48 x 48 nodes per panel reproduce the analytic Lambert and Lommel-Seeliger
 /// results to about 1e-15 and rough Hapke to better than 1e-6 (doubling changes the result by
 /// less than that; see `tests/scattering_disk.rs`).
-pub const DISK_NODES: usize = 48;
+pub(crate) const DISK_NODES: usize = 48;
 
 /// Gauss-Legendre nodes and weights on [-1, 1] (Newton on P_n from the Tricomi first guess).
 pub(crate) fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {

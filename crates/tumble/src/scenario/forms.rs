@@ -11,7 +11,7 @@ use super::{
 use crate::dynamics::{Body, Mode, SpinState};
 
 /// Default tessellation resolution of an ellipsoid (8 n^2 facets).
-pub const DEFAULT_RESOLUTION: usize = 32;
+pub(crate) const DEFAULT_RESOLUTION: usize = 32;
 
 /// Where the shape comes from.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -101,7 +101,7 @@ fn find(parent: &mut [usize], mut x: usize) -> usize {
 impl Mesh {
     /// A mesh from vertices (km) and facets (0-based vertex indices, counter-clockwise seen from
     /// outside), validated: indices in range, finite vertices, no degenerate facet (area below
-    /// [`DEGENERATE_AREA_REL`] times the squared bounding-box diagonal), closed (every edge in
+    /// `DEGENERATE_AREA_REL` = 1e6 * EPS times the squared bounding-box diagonal), closed (every edge in
     /// exactly two facets), consistently oriented (the two facets of an edge traverse it in
     /// opposite directions) and outward (each connected surface encloses a positive volume).
     ///
@@ -394,7 +394,7 @@ impl Mesh {
         }
     }
 
-    /// True if every vertex is on or behind every facet plane, to [`CONVEX_REL`] times the
+    /// True if every vertex is on or behind every facet plane, to `CONVEX_REL` = 1e-9 times the
     /// bounding-box diagonal. O(facets x vertices), parallel over facets.
     pub fn is_convex(&self) -> bool {
         let (_, diag_km) = self.bbox();

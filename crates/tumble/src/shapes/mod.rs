@@ -88,15 +88,15 @@ use crate::tolerances::EPS;
 /// `D^2`. Its normal comes from a cross product whose rounding is ~`EPS D^2`, so at this area the
 /// normal's direction is good to ~1e-6 rad; smaller facets have normals that are mostly noise.
 /// (At a 10 km body this is a facet ~15 cm across.)
-pub const DEGENERATE_AREA_REL: f64 = 1e6 * EPS;
+pub(crate) const DEGENERATE_AREA_REL: f64 = 1e6 * EPS;
 
 /// A closed surface encloses no volume when its signed volume is below this times the sum of
 /// the absolute tetrahedron volumes: that sum bounds the cancellation, whose rounding is at
 /// most ~`n EPS` of it for `n` facets (1.8e-9 at 8 million facets), so a smaller volume is a flat
 /// sheet or noise.
-pub const ZERO_VOLUME_REL: f64 = 1e-8;
+pub(crate) const ZERO_VOLUME_REL: f64 = 1e-8;
 
 /// Convexity tolerance, relative to the bounding-box diagonal `D`: a vertex up to `1e-9 D` in
 /// front of a facet plane still counts as behind it. Plane distances of well-shaped facets round
 /// at ~10 `EPS D`, and a real dent this shallow is photometrically invisible.
-pub const CONVEX_REL: f64 = 1e-9;
+pub(crate) const CONVEX_REL: f64 = 1e-9;

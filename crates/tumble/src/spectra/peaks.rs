@@ -54,7 +54,7 @@ pub(crate) const SIDELOBE_POWER_FACTOR: f64 = 3.0;
 
 /// The default noise window spans at least this many resolution elements: enough samples of the
 /// local noise outside the peak's own element (2 of them) for a stable median.
-pub const NOISE_WINDOW_MIN_RESOLUTIONS: f64 = 16.0;
+pub(crate) const NOISE_WINDOW_MIN_RESOLUTIONS: f64 = 16.0;
 
 /// Options of [`find_peaks`].
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -73,7 +73,7 @@ pub struct PeakOptions {
 
 impl PeakOptions {
     /// Defaults for a series of span `T`: resolution `1/T`, a noise window of 2 c/d (+-1 c/d, the
-    /// daily aliases' distance) or [`NOISE_WINDOW_MIN_RESOLUTIONS`] resolution elements, whichever
+    /// daily aliases' distance) or `NOISE_WINDOW_MIN_RESOLUTIONS` = 16.0 resolution elements, whichever
     /// is wider (a run of hours resolves only tens of c/d), `min_snr` 4, 20 peaks, alias tolerance
     /// = resolution.
     pub fn for_span(span_days: f64) -> PeakOptions {
@@ -95,7 +95,7 @@ pub enum AliasKind {
     /// At `parent + offset_cpd`, a strong sidelobe of the spectral window away from its main
     /// lobe: an alias made by the sampling pattern.
     WindowSidelobe { offset_cpd: f64 },
-    /// At `parent + offset_cpd` with `|offset_cpd|` within [`LEAKAGE_MAX_RESOLUTIONS`]
+    /// At `parent + offset_cpd` with `|offset_cpd|` within `LEAKAGE_MAX_RESOLUTIONS` = 4.0
     /// resolution elements: a sidelobe of the main lobe itself (the sinc^2 lobes of a finite
     /// span, at ~1.43/T and ~2.46/T), leakage of the parent rather than an alias.
     Leakage { offset_cpd: f64 },
@@ -105,7 +105,7 @@ pub enum AliasKind {
 /// sidelobes ([`AliasKind::Leakage`]): the sinc^2 lobes of a span T lie at 1.43, 2.46, 3.47/T
 /// with relative powers 0.047, 0.016, 0.008, so the last one used ([`SIDELOBE_MIN_REL_POWER`])
 /// is within 3.5/T.
-pub const LEAKAGE_MAX_RESOLUTIONS: f64 = 4.0;
+pub(crate) const LEAKAGE_MAX_RESOLUTIONS: f64 = 4.0;
 
 /// The stronger peak a peak is an alias of.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
