@@ -1,33 +1,26 @@
 //! Reading time series from CSV files (parsed by [`tumble::timeseries::csv`]), and writing
 //! output files whole or not at all.
 
-use std::fmt;
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, anyhow};
-use tumble::timeseries::csv::{self, CsvHint, CsvOptions};
+use tumble::timeseries::csv::{self, CsvHint, CsvOptions, TimeFormat};
 
-/// How the time column counts days.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum TimeFormat {
-    /// Julian Date (days).
-    Jd,
-    /// Modified Julian Date, JD - 2400000.5 (days).
-    Mjd,
-    /// Days on any origin.
-    Days,
-}
-
-impl fmt::Display for TimeFormat {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            TimeFormat::Jd => "JD",
-            TimeFormat::Mjd => "MJD",
-            TimeFormat::Days => "days",
-        })
-    }
+/// `--time-format`: the library's [`TimeFormat`] by its lower-case name.
+fn time_format_arg() -> impl clap::builder::TypedValueParser<Value = TimeFormat> {
+    use clap::builder::{PossibleValue, TypedValueParser as _};
+    clap::builder::PossibleValuesParser::new([
+        PossibleValue::new("jd").help("Julian Date (days)"),
+        PossibleValue::new("mjd").help("Modified Julian Date, JD - 2400000.5 (days)"),
+        PossibleValue::new("days").help("Days on any origin"),
+    ])
+    .map(|s| match s.as_str() {
+        "jd" => TimeFormat::Jd,
+        "mjd" => TimeFormat::Mjd,
+        _ => TimeFormat::Days,
+    })
 }
 
 /// Which columns to read; `None` picks the first header that matches a usual name.
@@ -43,7 +36,7 @@ pub struct CsvColumns {
     #[arg(long)]
     pub err_col: Option<String>,
     /// Time scale of the time column (default: from its name: jd, mjd, else days).
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = time_format_arg())]
     pub time_format: Option<TimeFormat>,
     /// Skip rows whose time, magnitude or error is empty or NaN (reported), instead of failing.
     #[arg(long)]
@@ -63,11 +56,7 @@ impl CsvColumns {
             time_col: self.time_col.clone(),
             mag_col: self.mag_col.clone(),
             err_col: self.err_col.clone(),
-            time_format: self.time_format.map(|f| match f {
-                TimeFormat::Jd => csv::TimeFormat::Jd,
-                TimeFormat::Mjd => csv::TimeFormat::Mjd,
-                TimeFormat::Days => csv::TimeFormat::Days,
-            }),
+            time_format: self.time_format,
             skip_invalid: self.skip_invalid,
             ignore_errors: self.ignore_errors,
             block_col: None,
