@@ -99,7 +99,7 @@ fn write_tables_and_plots(
         )
         .as_bytes(),
     )?;
-    let rows = (0..cl.grid.n).map(|k| {
+    let rows = (0..cl.grid.n()).map(|k| {
         vec![
             per_hour(cl.grid.freq_cpd(k)),
             cl.dirty_power[k],
@@ -125,7 +125,7 @@ fn write_tables_and_plots(
         &out("periodogram.csv"),
         csv_text(
             &["freq_per_hour", "lomb_scargle_power"],
-            (0..pg.grid.n).map(|k| vec![per_hour(pg.grid.freq_cpd(k)), pg.power[k]]),
+            (0..pg.grid.n()).map(|k| vec![per_hour(pg.grid.freq_cpd(k)), pg.power[k]]),
         )
         .as_bytes(),
     )?;
@@ -168,7 +168,7 @@ fn write_tables_and_plots(
     )?;
 
     // Plots.
-    let f_per_hour: Vec<f64> = (0..cl.grid.n)
+    let f_per_hour: Vec<f64> = (0..cl.grid.n())
         .map(|k| per_hour(cl.grid.freq_cpd(k)))
         .collect();
     let mut markers = Vec::new();

@@ -161,11 +161,11 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
             };
             let ps = fft_power_spectrum(&series, &opts)?;
             // Keep the requested range.
-            let keep = (0..ps.grid.n)
+            let keep = (0..ps.grid.n())
                 .filter(|&k| ps.grid.freq_cpd(k) <= args.fmax_cpd)
                 .count()
                 .max(1);
-            let grid = FreqGrid::new(ps.grid.f0_cpd, ps.grid.df_cpd, keep)?;
+            let grid = FreqGrid::new(ps.grid.f0_cpd(), ps.grid.df_cpd(), keep)?;
             (
                 grid,
                 ps.power[..keep].to_vec(),
@@ -183,8 +183,8 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
             let d = dirty_spectrum(&series, &grid, method)?;
             let wgrid = FreqGrid::new(
                 0.0,
-                grid.df_cpd,
-                ((args.fmax_cpd / grid.df_cpd).floor() as usize) + 1,
+                grid.df_cpd(),
+                ((args.fmax_cpd / grid.df_cpd()).floor() as usize) + 1,
             )?;
             let w = spectral_window(&series, &wgrid, method)?;
             let p = d.power();
@@ -241,7 +241,7 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
     // The FFT's window (for flagging its sidelobes) is that of the even sampling; with a taper the
     // sidelobes are suppressed and none is needed.
     let fft_window = if args.method == Method::Fft && args.taper == TaperArg::None {
-        let wgrid = FreqGrid::new(0.0, grid.df_cpd, grid.n)?;
+        let wgrid = FreqGrid::new(0.0, grid.df_cpd(), grid.n())?;
         Some((
             wgrid,
             spectral_window(&series, &wgrid, SumMethod::Fast { rel_tol: 1e-9 })?.power(),
@@ -263,7 +263,7 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
     match args.method {
         Method::LombScargle => annotate_false_alarm(&mut peaks, &series, &grid, &ls_opts),
         Method::Fft | Method::Dirty => {
-            let n_independent = ((grid.fmax_cpd() - grid.f0_cpd) * span).max(1.0);
+            let n_independent = ((grid.fmax_cpd() - grid.f0_cpd()) * span).max(1.0);
             for p in &mut peaks {
                 p.false_alarm = Some(exponential_false_alarm(p.snr, n_independent));
             }

@@ -20,7 +20,7 @@ fn bench(c: &mut Criterion) {
             continue;
         };
         let grid = FreqGrid::from_range(0.01, 20.0, 0.1 / s.span_days()).expect("grid");
-        eprintln!("{name}: N = {}, Nf = {}", s.len(), grid.n);
+        eprintln!("{name}: N = {}, Nf = {}", s.len(), grid.n());
         let direct = LombScargleOptions::default();
         let fast = LombScargleOptions {
             method: LsMethod::Fast { rel_tol: 1e-6 },

@@ -20,7 +20,7 @@ fn bench(c: &mut Criterion) {
             continue;
         };
         let grid = FreqGrid::from_range(0.01, 20.0, 0.1 / s.span_days()).expect("grid");
-        eprintln!("{name}: N = {}, Nf = {}", s.len(), grid.n);
+        eprintln!("{name}: N = {}, Nf = {}", s.len(), grid.n());
         let fast = SumMethod::Fast { rel_tol: 1e-6 };
         let mut g = c.benchmark_group(format!("spectra/{name}"));
         g.sample_size(10);

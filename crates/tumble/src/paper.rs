@@ -617,10 +617,10 @@ fn run_case(k: usize, days: f64, seed: u64) -> Result<CaseResult, PaperError> {
     };
     let ps = fft_power_spectrum(&ideal, &fft_opts).map_err(sp)?;
     let ps_l = fft_power_spectrum(&ideal_l, &fft_opts).map_err(sp)?;
-    let keep = (0..ps.grid.n)
+    let keep = (0..ps.grid.n())
         .filter(|&i| ps.grid.freq_cpd(i) <= FMAX_CPD)
         .count();
-    let grid = FreqGrid::new(ps.grid.f0_cpd, ps.grid.df_cpd, keep).map_err(sp)?;
+    let grid = FreqGrid::new(ps.grid.f0_cpd(), ps.grid.df_cpd(), keep).map_err(sp)?;
     let span = ideal.span_days();
     let base = BaseFrequencies::from_periods(&state.periods());
     let id_opts = IdentifyOptions::for_resolution(1.0 / span);

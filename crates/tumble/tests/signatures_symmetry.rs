@@ -124,7 +124,7 @@ impl Spectrum {
         let sp = fft_power_spectrum(&series, &opts).unwrap();
         let max = sp.power.iter().copied().fold(0.0, f64::max);
         Spectrum {
-            df_cpd: sp.grid.df_cpd,
+            df_cpd: sp.grid.df_cpd(),
             rel_power: sp.power.iter().map(|p| p / max).collect(),
         }
     }

@@ -47,7 +47,7 @@ fn nightly(
 
 /// Largest power within `half_width` of `f`.
 fn max_power_near(r: &CleanResult, power: &[f64], f: f64, half_width: f64) -> f64 {
-    (0..r.grid.n)
+    (0..r.grid.n())
         .filter(|&k| (r.grid.freq_cpd(k) - f).abs() <= half_width)
         .map(|k| power[k])
         .fold(0.0, f64::max)

@@ -19,7 +19,7 @@ fn naive(series: &TimeSeries, grid: &FreqGrid, window: bool) -> Vec<Complex64> {
     let t0 = series.t_days()[0];
     let n = series.len() as f64;
     let mean = series.mag().iter().sum::<f64>() / n;
-    (0..grid.n)
+    (0..grid.n())
         .map(|k| {
             let f = grid.freq_cpd(k);
             series
@@ -120,7 +120,7 @@ fn direct_sum_matches_naive_sum() {
     ] {
         let s = random_series(seed, n, t0, span);
         let grid = FreqGrid::new(f0, df, nf).unwrap();
-        let fmax = grid.f0_cpd.abs().max(grid.fmax_cpd().abs());
+        let fmax = grid.f0_cpd().abs().max(grid.fmax_cpd().abs());
         let l1: f64 = {
             let mean = s.mag().iter().sum::<f64>() / n as f64;
             s.mag().iter().map(|m| (m - mean).abs()).sum::<f64>() / n as f64
@@ -180,7 +180,7 @@ fn dirty_spectrum_of_a_sine_is_the_shifted_analytic_window() {
     );
     assert!(err <= tol);
     // Both signs: the peaks sit at +-nu0 with height A/2 and daily aliases at +-(nu0 +- 1).
-    let at = |f: f64| direct.values[((f - grid.f0_cpd) / grid.df_cpd).round() as usize].norm();
+    let at = |f: f64| direct.values[((f - grid.f0_cpd()) / grid.df_cpd()).round() as usize].norm();
     assert!((at(nu0) - 0.5 * amp).abs() < 0.01 && (at(-nu0) - 0.5 * amp).abs() < 0.01);
     assert!(at(nu0 + 1.0) > 0.5 * at(nu0) && at(-nu0 - 1.0) > 0.5 * at(nu0));
     // The fast path on the same case, to its tolerance.
@@ -254,7 +254,7 @@ fn fft_power_matches_direct_sum_on_even_sampling() {
             ..FftOptions::default()
         };
         let ps = fft_power_spectrum(&s, &opts).unwrap();
-        assert_eq!(ps.grid.n, n * pad / 2 + 1);
+        assert_eq!(ps.grid.n(), n * pad / 2 + 1);
         let d = dirty_spectrum(&s, &ps.grid, SumMethod::Direct).unwrap();
         let dp = d.power();
         let scale = dp.iter().cloned().fold(0.0, f64::max);
@@ -386,7 +386,7 @@ fn benchmark_ideal_set_is_even_at_the_default_tolerance() {
         .max_by(|a, b| a.1.total_cmp(b.1))
         .unwrap()
         .0;
-    assert!((ps.grid.freq_cpd(k) - 11.696).abs() < ps.grid.df_cpd);
+    assert!((ps.grid.freq_cpd(k) - 11.696).abs() < ps.grid.df_cpd());
 }
 
 /// The window of even sampling between its aliases is ~1/N, far below `||q||_2 = 1/sqrt N`: the fast

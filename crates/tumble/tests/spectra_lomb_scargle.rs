@@ -395,7 +395,7 @@ fn peaks_of_small_find_the_strong_answer_key_terms() {
     let span = series.span_days();
     let grid = FreqGrid::from_range(0.01, 20.0, 0.1 / span).unwrap();
     // T = 29.32986 d (the last kept slot of night 29): 1 + (20 - 0.01) / (0.1 / T) = 5864.04.
-    assert_eq!(grid.n, 5864);
+    assert_eq!(grid.n(), 5864);
     let ls = lomb_scargle(&series, &grid, &LombScargleOptions::default()).unwrap();
     let peaks = find_peaks(&grid, &ls.power, None, &PeakOptions::for_span(span)).unwrap();
     // A single-sinusoid periodogram of a multi-term signal is pulled by the other terms' leakage;
@@ -440,13 +440,17 @@ fn fast_large_bench_data_finds_the_same_peaks() {
     let series = bench_series("large");
     let span = series.span_days();
     let grid = FreqGrid::from_range(0.01, 20.0, 0.1 / span).unwrap();
-    assert_eq!(grid.n, 23871);
+    assert_eq!(grid.n(), 23871);
     let opts = LombScargleOptions {
         method: LsMethod::Fast { rel_tol: 1e-6 },
         ..Default::default()
     };
     let ls = lomb_scargle(&series, &grid, &opts).unwrap();
-    let (wgrid, wpow) = window_power(series.t_days(), grid.df_cpd, (4.5 / grid.df_cpd) as usize);
+    let (wgrid, wpow) = window_power(
+        series.t_days(),
+        grid.df_cpd(),
+        (4.5 / grid.df_cpd()) as usize,
+    );
     let window = Some((&wgrid, wpow.as_slice()));
     println!(
         "window sidelobes of large: {:?}",
@@ -511,33 +515,30 @@ fn bad_input_gives_typed_errors() {
         lomb_scargle(&flat, &grid, &opts),
         Err(SpectraError::InvalidParameter { .. })
     ));
-    // A hand-made invalid grid (the fields are public).
     let ok = TimeSeries::new(vec![0.0, 1.0, 2.5, 4.0], vec![1.0, 2.0, 0.0, 1.0], None).unwrap();
-    for bad in [
-        FreqGrid {
-            f0_cpd: 0.0,
-            df_cpd: 0.1,
-            n: 0,
-        },
-        FreqGrid {
-            f0_cpd: 0.0,
-            df_cpd: -1.0,
-            n: 3,
-        },
-        FreqGrid {
-            f0_cpd: f64::NAN,
-            df_cpd: 0.1,
-            n: 3,
-        },
-    ] {
+    // An invalid grid cannot be built: the fields are private, and both the constructor and
+    // deserialisation (the only other way in) refuse these, so no spectrum ever sees one.
+    for (f0_cpd, df_cpd, n) in [(0.0, 0.1, 0usize), (0.0, -1.0, 3), (f64::NAN, 0.1, 3)] {
         assert!(
             matches!(
-                lomb_scargle(&ok, &bad, &opts),
+                FreqGrid::new(f0_cpd, df_cpd, n),
                 Err(SpectraError::InvalidGrid { .. })
             ),
-            "{bad:?}"
+            "{f0_cpd} {df_cpd} {n}"
         );
     }
+    for text in [
+        r#"{"f0_cpd":0.0,"df_cpd":0.1,"n":0}"#,
+        r#"{"f0_cpd":0.0,"df_cpd":-1.0,"n":3}"#,
+        r#"{"f0_cpd":0.0,"df_cpd":0.0,"n":3}"#,
+    ] {
+        let err = serde_json::from_str::<FreqGrid>(text).expect_err(text);
+        assert!(err.to_string().contains("invalid frequency grid"), "{err}");
+    }
+    let good = FreqGrid::new(-0.5, 0.25, 7).unwrap();
+    let text = serde_json::to_string(&good).unwrap();
+    assert_eq!(text, r#"{"f0_cpd":-0.5,"df_cpd":0.25,"n":7}"#);
+    assert_eq!(serde_json::from_str::<FreqGrid>(&text).unwrap(), good);
     // Fast-path tolerance out of range.
     for rel_tol in [0.0, -1e-6, 0.5, f64::NAN] {
         let o = LombScargleOptions {

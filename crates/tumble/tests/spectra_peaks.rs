@@ -33,7 +33,7 @@ fn spectrum_w(
     bumps: &[(f64, f64)],
     w: f64,
 ) -> Vec<f64> {
-    (0..grid.n)
+    (0..grid.n())
         .map(|k| {
             let f = grid.freq_cpd(k);
             let bump = bumps
@@ -145,7 +145,7 @@ fn local_noise_excludes_the_peaks_own_resolution_element() {
     // would lie on the bump; without it, every remaining sample (1 to 1.5 RES away) is floor.
     let fc = 4.0;
     let wide = 0.9 * RES;
-    let p: Vec<f64> = (0..g.n)
+    let p: Vec<f64> = (0..g.n())
         .map(|k| {
             let f = g.freq_cpd(k);
             1.0 + 100.0 * (1.0 - ((f - fc) / wide).powi(2)).max(0.0)
@@ -221,7 +221,7 @@ fn daily_aliases_are_flagged_with_their_parent() {
 fn window() -> (FreqGrid, Vec<f64>) {
     let g = grid(3000);
     let lobes = [(0.37, 0.3), (1.0, 0.5), (2.0, 0.2), (1.6, 0.005)];
-    let p = (0..g.n)
+    let p = (0..g.n())
         .map(|k| {
             let f = g.freq_cpd(k);
             let main = (1.0 - (f / W).powi(2)).max(0.0);
@@ -339,15 +339,7 @@ fn bad_input_gives_typed_errors() {
     ] {
         assert!(is_param(find_peaks(&g, &p, None, &o), name), "{name}");
     }
-    let bad_grid = FreqGrid {
-        f0_cpd: 0.0,
-        df_cpd: 0.0,
-        n: 100,
-    };
-    assert!(matches!(
-        find_peaks(&bad_grid, &p, None, &opts()),
-        Err(SpectraError::InvalidGrid { .. })
-    ));
+    // (An invalid grid cannot be built: see `bad_input_gives_typed_errors` of `spectra_lomb_scargle.rs`.)
     // The window must start at 0 and match its grid.
     let shifted = FreqGrid::new(0.5, DF, 100).unwrap();
     assert!(is_param(

@@ -65,7 +65,7 @@ pub(super) fn write_clean_files(out: &dyn Fn(&str) -> PathBuf, r: &CleanResult) 
         &out("components.csv"),
         csv_text(&["freq_cpd", "amplitude", "phase_rad"], comps).as_bytes(),
     )?;
-    let rows = (0..r.grid.n).map(|k| {
+    let rows = (0..r.grid.n()).map(|k| {
         vec![
             r.grid.freq_cpd(k),
             r.dirty_power[k],
@@ -99,7 +99,7 @@ pub(super) fn write_tables(
     amplitude: Option<&[f64]>,
     window: Option<&(FreqGrid, Vec<f64>)>,
 ) -> Result<()> {
-    let rows = (0..grid.n).map(|k| {
+    let rows = (0..grid.n()).map(|k| {
         let mut row = vec![grid.freq_cpd(k), power[k]];
         if let Some(a) = amplitude {
             row.push(a[k]);
@@ -113,7 +113,7 @@ pub(super) fn write_tables(
     };
     write_atomic(&out("spectrum.csv"), csv_text(header, rows).as_bytes())?;
     if let Some((wg, wp)) = window {
-        let rows = (0..wg.n).map(|k| vec![wg.freq_cpd(k), wp[k]]);
+        let rows = (0..wg.n()).map(|k| vec![wg.freq_cpd(k), wp[k]]);
         write_atomic(
             &out("window.csv"),
             csv_text(&["freq_cpd", "power"], rows).as_bytes(),

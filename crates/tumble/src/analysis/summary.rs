@@ -588,7 +588,7 @@ pub fn summarize(
         },
         progress,
     )?;
-    let wgrid = FreqGrid::new(0.0, cl.grid.df_cpd, cl.grid.n)?;
+    let wgrid = FreqGrid::new(0.0, cl.grid.df_cpd(), cl.grid.n())?;
     let window = spectral_window(&on_zero_points, &wgrid, SumMethod::Direct)?.power();
     let peaks = find_peaks(
         &cl.grid,

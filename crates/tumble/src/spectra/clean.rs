@@ -268,7 +268,7 @@ pub fn clean(
         });
     }
     let grid = FreqGrid::from_range(0.0, opts.fmax_cpd, df)?;
-    let n = grid.n;
+    let n = grid.n();
     let wgrid = FreqGrid::new(0.0, df, 2 * n - 1)?;
     check_grid(&wgrid)?;
     progress.start(opts.max_iterations as u64 + 3);

@@ -171,45 +171,37 @@ pub(crate) fn hermitian_sum(
     method: SumMethod,
 ) -> Vec<Complex64> {
     // Number of negative frequencies.
-    let mut k_neg = if grid.f0_cpd < 0.0 {
-        ((-grid.f0_cpd / grid.df_cpd).ceil() as usize).min(grid.n)
+    let mut k_neg = if grid.f0_cpd() < 0.0 {
+        ((-grid.f0_cpd() / grid.df_cpd()).ceil() as usize).min(grid.n())
     } else {
         0
     };
-    while k_neg < grid.n && grid.freq_cpd(k_neg) < 0.0 {
+    while k_neg < grid.n() && grid.freq_cpd(k_neg) < 0.0 {
         k_neg += 1;
     }
     while k_neg > 0 && grid.freq_cpd(k_neg - 1) >= 0.0 {
         k_neg -= 1;
     }
-    let mut out = vec![Complex64::ZERO; grid.n];
-    let n_pos = grid.n - k_neg;
+    let mut out = vec![Complex64::ZERO; grid.n()];
+    let n_pos = grid.n() - k_neg;
     let pos = (n_pos > 0).then(|| {
-        let g = FreqGrid {
-            f0_cpd: grid.freq_cpd(k_neg),
-            df_cpd: grid.df_cpd,
-            n: n_pos,
-        };
+        let g = grid.with_start(grid.freq_cpd(k_neg), n_pos);
         (g, uniform_sum(tau, q, &g, method))
     });
     if k_neg > 0 {
         // Mirrored negative part, ascending: m_j = -nu_{k_neg-1-j}.
         let m0 = -grid.freq_cpd(k_neg - 1);
         // Frequencies agree to the rounding of `f0 + k df`.
-        let slack = 64.0 * f64::EPSILON * grid.f0_cpd.abs().max(grid.fmax_cpd().abs());
+        let slack = 64.0 * f64::EPSILON * grid.f0_cpd().abs().max(grid.fmax_cpd().abs());
         let reuse = pos.as_ref().and_then(|(g, v)| {
-            let i0 = ((m0 - g.f0_cpd) / g.df_cpd).round();
+            let i0 = ((m0 - g.f0_cpd()) / g.df_cpd()).round();
             (i0 >= 0.0
-                && (i0 as usize) + k_neg <= g.n
+                && (i0 as usize) + k_neg <= g.n()
                 && (g.freq_cpd(i0 as usize) - m0).abs() <= slack)
                 .then(|| v[i0 as usize..i0 as usize + k_neg].to_vec())
         });
         let mirror = reuse.unwrap_or_else(|| {
-            let g = FreqGrid {
-                f0_cpd: m0,
-                df_cpd: grid.df_cpd,
-                n: k_neg,
-            };
+            let g = grid.with_start(m0, k_neg);
             uniform_sum(tau, q, &g, method)
         });
         for (k, o) in out[..k_neg].iter_mut().enumerate() {
@@ -262,8 +254,8 @@ pub(crate) fn direct_sum(tau: &[f64], q: &[f64], grid: &FreqGrid) -> Vec<Complex
 unsafe fn direct_sum_with(tau: &[f64], q: &[f64], grid: &FreqGrid, isa: Isa) -> Vec<Complex64> {
     debug_assert_eq!(tau.len(), q.len());
     let (tau_p, q_p) = (padded(tau), padded(q));
-    let steps = steps(&tau_p, grid.df_cpd);
-    let mut out = vec![Complex64::ZERO; grid.n];
+    let steps = steps(&tau_p, grid.df_cpd());
+    let mut out = vec![Complex64::ZERO; grid.n()];
     out.par_chunks_mut(SEED_EVERY)
         .enumerate()
         .for_each(|(b, block)| {
@@ -360,13 +352,13 @@ unsafe fn direct_pair_with(
     n_dirty: usize,
     isa: Isa,
 ) -> (Vec<Complex64>, Vec<Complex64>) {
-    debug_assert!(n_dirty <= grid.n && tau.len() == q.len());
+    debug_assert!(n_dirty <= grid.n() && tau.len() == q.len());
     let (tau_p, q_p) = (padded(tau), padded(q));
     let w_p = padded(&vec![w_const; tau.len()]);
     // Unit phasors for the pair, zero on the padding.
     let ones_p = padded(&vec![1.0; tau.len()]);
-    let steps = steps(&tau_p, grid.df_cpd);
-    let mut window = vec![Complex64::ZERO; grid.n];
+    let steps = steps(&tau_p, grid.df_cpd());
+    let mut window = vec![Complex64::ZERO; grid.n()];
     // Whole blocks, so that every block of the window up to n_dirty has its dirty partner.
     let mut dirty = vec![Complex64::ZERO; n_dirty.div_ceil(SEED_EVERY) * SEED_EVERY];
     let partners = dirty
@@ -562,7 +554,7 @@ mod tests {
             assert!(err <= tol, "{isa}: {err:e} > {tol:e}");
             // SAFETY: as above.
             let (d, w) = unsafe { direct_pair_with(&tau, &q, 1.0 / n as f64, &grid, n_dirty, isa) };
-            assert_eq!((d.len(), w.len()), (n_dirty, grid.n));
+            assert_eq!((d.len(), w.len()), (n_dirty, grid.n()));
             let (ed, ew) = (max_err(&d, &naive[..n_dirty]), max_err(&w, &naive_w));
             assert!(ed <= tol && ew <= tol_w, "{isa} pair: {ed:e}, {ew:e}");
             let these = (bits(&got), bits(&d), bits(&w));

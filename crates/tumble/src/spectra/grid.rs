@@ -39,10 +39,10 @@ pub(crate) const MAX_FREQUENCIES: usize = 100_000_000;
 /// 4 GiB, which is a mistake in the grid, not a request.
 pub(crate) const MAX_GRID_LEN: usize = 1 << 28;
 
-/// The check of every spectrum: the grid's fields are public, so it is re-validated as
-/// [`FreqGrid::new`] would, and grids too large to allocate are refused (see [`MAX_GRID_LEN`]).
+/// The check of every spectrum: grids too large to allocate are refused (see [`MAX_GRID_LEN`]).
+/// Every other property holds by construction: the fields are private and both
+/// [`FreqGrid::new`] and deserialisation validate them.
 pub(crate) fn check_grid(grid: &FreqGrid) -> Result<(), SpectraError> {
-    FreqGrid::new(grid.f0_cpd, grid.df_cpd, grid.n)?;
     if grid.n > MAX_GRID_LEN {
         return Err(SpectraError::InvalidGrid {
             reason: format!("{} frequencies exceed the limit of {MAX_GRID_LEN}", grid.n),
@@ -51,12 +51,31 @@ pub(crate) fn check_grid(grid: &FreqGrid) -> Result<(), SpectraError> {
     Ok(())
 }
 
-/// A uniform frequency grid `f_k = f0 + k df`, `k = 0..n`, in cycles/day.
+/// A uniform frequency grid `f_k = f0 + k df`, `k = 0..n`, in cycles/day. The fields are private
+/// so that every grid is valid (finite start, positive finite step, at least one frequency);
+/// deserialisation checks them as [`FreqGrid::new`] does.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "GridFields")]
 pub struct FreqGrid {
-    pub f0_cpd: f64,
-    pub df_cpd: f64,
-    pub n: usize,
+    f0_cpd: f64,
+    df_cpd: f64,
+    n: usize,
+}
+
+/// The serialised form of [`FreqGrid`], validated into one by `TryFrom`.
+#[derive(serde::Deserialize)]
+struct GridFields {
+    f0_cpd: f64,
+    df_cpd: f64,
+    n: usize,
+}
+
+impl TryFrom<GridFields> for FreqGrid {
+    type Error = SpectraError;
+
+    fn try_from(g: GridFields) -> Result<FreqGrid, SpectraError> {
+        FreqGrid::new(g.f0_cpd, g.df_cpd, g.n)
+    }
 }
 
 impl FreqGrid {
@@ -120,6 +139,32 @@ impl FreqGrid {
             fmax_cpd,
             1.0 / (oversampling * series.span_days()),
         )
+    }
+
+    /// `n >= 1` frequencies of this grid's step from `f0_cpd`, a frequency computed from this grid
+    /// (hence finite): the part grids of the Hermitian sums.
+    pub(crate) fn with_start(&self, f0_cpd: f64, n: usize) -> FreqGrid {
+        debug_assert!(f0_cpd.is_finite() && n >= 1);
+        FreqGrid {
+            f0_cpd,
+            df_cpd: self.df_cpd,
+            n,
+        }
+    }
+
+    /// The first frequency, c/d.
+    pub fn f0_cpd(&self) -> f64 {
+        self.f0_cpd
+    }
+
+    /// The step, c/d.
+    pub fn df_cpd(&self) -> f64 {
+        self.df_cpd
+    }
+
+    /// The number of frequencies (at least 1).
+    pub fn n(&self) -> usize {
+        self.n
     }
 
     /// Frequency k, c/d.

@@ -316,8 +316,9 @@ fn direct_sums(prep: &Prepared, grid: &FreqGrid) -> Vec<Sums> {
     let t = pad(&prep.t_days);
     let w = pad(&prep.w);
     let wy = pad(&prep.wy);
-    let (sd, cd): (Vec<f64>, Vec<f64>) = t.iter().map(|&t| sin_cos_cycles(grid.df_cpd * t)).unzip();
-    let mut out = vec![[0.0; 6]; grid.n];
+    let (sd, cd): (Vec<f64>, Vec<f64>) =
+        t.iter().map(|&t| sin_cos_cycles(grid.df_cpd() * t)).unzip();
+    let mut out = vec![[0.0; 6]; grid.n()];
     out.par_chunks_mut(SEED_EVERY)
         .enumerate()
         .for_each(|(b, chunk)| {
@@ -714,8 +715,8 @@ struct FastPoint {
 const FAST_MIN_POINTS_PER_TASK: usize = 4096;
 
 fn fast_sums(prep: &Prepared, grid: &FreqGrid, rel_tol: f64) -> Vec<Sums> {
-    let modes = grid.n.max(2);
-    let kc = grid.n / 2;
+    let modes = grid.n().max(2);
+    let kc = grid.n() / 2;
     let gridder = Gridder::new(modes, fast_half_width(rel_tol));
     let f_c = grid.freq_cpd(kc);
     let two_pi = std::f64::consts::TAU;
@@ -725,7 +726,7 @@ fn fast_sums(prep: &Prepared, grid: &FreqGrid, rel_tol: f64) -> Vec<Sums> {
         .with_min_len(FAST_MIN_POINTS_PER_TASK)
         .map(|j| {
             let t = prep.t_days[j];
-            let u = grid.df_cpd * t;
+            let u = grid.df_cpd() * t;
             let (s, c) = sin_cos_cycles(f_c * t);
             let e = Complex64::new(c, s);
             // Fractional parts in [0, 1] (1 only by rounding; `weights` clamps the cell).
@@ -765,7 +766,7 @@ fn fast_sums(prep: &Prepared, grid: &FreqGrid, rel_tol: f64) -> Vec<Sums> {
         .map(|g| gridder.finish(g, modes, kc, fft.as_ref(), &deconv))
         .collect();
     let [g1, g2, g3] = [&spectra[0], &spectra[1], &spectra[2]];
-    (0..grid.n)
+    (0..grid.n())
         .map(|k| [g1[k].re, g1[k].im, g2[k].re, g2[k].im, g3[k].re, g3[k].im])
         .collect()
 }

@@ -62,7 +62,7 @@ pub(crate) fn uniform_sum(
     let l1: f64 = q.iter().map(|v| v.abs()).sum();
     let l2 = q.iter().map(|v| v * v).sum::<f64>().sqrt();
     if l2 == 0.0 {
-        return Some(vec![Complex64::ZERO; grid.n]);
+        return Some(vec![Complex64::ZERO; grid.n()]);
     }
     let mut w = width_for(rel_tol * l2, l1)?;
     loop {
@@ -81,7 +81,7 @@ pub(crate) fn uniform_sum(
 
 /// The NUFFT with spreading half-width `w`.
 fn sum_with_width(tau: &[f64], q: &[f64], grid: &FreqGrid, w: usize) -> Vec<Complex64> {
-    let n = grid.n;
+    let n = grid.n();
     let kc = n / 2;
     // Modes k' in [-kc, n - 1 - kc]; the analysis uses the symmetric band |k'| <= n'/2.
     let n_modes = (2 * kc.max(n - 1 - kc)).max(1);
@@ -101,7 +101,7 @@ fn sum_with_width(tau: &[f64], q: &[f64], grid: &FreqGrid, w: usize) -> Vec<Comp
     let mut fine = vec![Complex64::ZERO; m];
     let wi = w as isize;
     for (&t, &qr) in tau.iter().zip(q) {
-        let xt = grid.df_cpd * t;
+        let xt = grid.df_cpd() * t;
         let x = xt - xt.floor();
         let (s, c) = sin_cos_turns(f_centre * t);
         let qq = Complex64::new(qr * c, -qr * s);

@@ -141,8 +141,8 @@ fn invalid(name: &'static str, value: f64, reason: &'static str) -> SpectraError
 }
 
 fn check_spectrum(grid: &FreqGrid, power: &[f64], what: &'static str) -> Result<(), SpectraError> {
-    FreqGrid::new(grid.f0_cpd, grid.df_cpd, grid.n)?;
-    if power.len() != grid.n {
+    FreqGrid::new(grid.f0_cpd(), grid.df_cpd(), grid.n())?;
+    if power.len() != grid.n() {
         return Err(invalid(
             what,
             power.len() as f64,
@@ -171,7 +171,7 @@ fn local_maxima(grid: &FreqGrid, power: &[f64]) -> Vec<(f64, f64, usize)> {
     for k in 1..power.len().saturating_sub(1) {
         if power[k - 1] < power[k] && power[k] >= power[k + 1] {
             let (delta, p) = parabola(power[k - 1], power[k], power[k + 1]);
-            out.push((grid.freq_cpd(k) + delta * grid.df_cpd, p, k));
+            out.push((grid.freq_cpd(k) + delta * grid.df_cpd(), p, k));
         }
     }
     out
@@ -186,10 +186,10 @@ pub fn window_sidelobes(
     window_power: &[f64],
 ) -> Result<Vec<(f64, f64)>, SpectraError> {
     check_spectrum(grid, window_power, "window power")?;
-    if grid.f0_cpd.abs() > 0.5 * grid.df_cpd {
+    if grid.f0_cpd().abs() > 0.5 * grid.df_cpd() {
         return Err(invalid(
             "window grid start (c/d)",
-            grid.f0_cpd,
+            grid.f0_cpd(),
             "the window must be given on a grid starting at 0",
         ));
     }
@@ -313,9 +313,9 @@ pub fn find_peaks_with_noise(
         }
         occupied.insert(pos, f);
 
-        let lo = (((f - half - grid.f0_cpd) / grid.df_cpd).ceil().max(0.0)) as usize;
-        let hi =
-            ((((f + half - grid.f0_cpd) / grid.df_cpd).floor()) as isize).min(grid.n as isize - 1);
+        let lo = (((f - half - grid.f0_cpd()) / grid.df_cpd()).ceil().max(0.0)) as usize;
+        let hi = ((((f + half - grid.f0_cpd()) / grid.df_cpd()).floor()) as isize)
+            .min(grid.n() as isize - 1);
         scratch.clear();
         if hi >= lo as isize {
             scratch.extend(
