@@ -33,7 +33,7 @@ pub const SEED_EVERY: usize = 512;
 const LANES: usize = 8;
 
 /// Below this requested relative accuracy the fast path cannot deliver (the Gaussian spreading
-/// kernel is capped at 2 x 16 + 1 grid points and the FFT rounding, amplified ~e^4 by the
+/// kernel is capped at 2 x 16 grid cells and the FFT rounding, amplified ~e^4 by the
 /// deconvolution, sits near 1e-13 of sum |q|), so [`SumMethod::Fast`] falls back to the direct
 /// sum.
 pub(crate) const FAST_MIN_REL_TOL: f64 = 1e-11;

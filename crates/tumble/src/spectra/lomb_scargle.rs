@@ -26,13 +26,12 @@
 //!   ~`SEED_EVERY * eps` of the sums. Frequency blocks run in parallel (rayon); points are
 //!   processed in L1-sized blocks by one lane kernel compiled for each instruction set of
 //!   [`crate::simd`] (same bits on all), two frequencies per pass over the points.
-//! - [`SumMethod::Fast`]: the same six sums by a non-uniform FFT of type 1 written here
-//!   (Gaussian gridding with the fast exponential factorisation of Greengard & Lee 2004, SIAM Rev.
-//!   46, 443, oversampling 2): one transform for `C, S` and `YC, YS` (shared kernel), one at the
-//!   doubled phase for `C2, S2`. The spreading half-width follows from the requested `rel_tol`
-//!   (see [`fast_half_width`]); the tests check the power against the direct sums. Points are
-//!   spread in parallel blocks (one set of grids per block, summed), the three FFTs (rustfft) run
-//!   in parallel.
+//! - [`SumMethod::Fast`]: the same sums as three complex ones, `sum w e^{i theta}`,
+//!   `sum w y e^{i theta}` and `sum w e^{2 i theta}`, by the one type-1 NUFFT of `nufft.rs` (its
+//!   width rule, cached plans, one spreading pass: the first two share the kernel, the third is
+//!   spread at the doubled phase), then the normalisation above. The sums are asked for
+//!   `FAST_SUM_MARGIN` x `rel_tol` (relative to the normalised weights; see there why); the tests
+//!   check the power against the direct sums.
 //!
 //! The false-alarm probability is Baluev's (2008, MNRAS 385, 1279, eq. 6) "alias-free" upper bound,
 //! as astropy's `method="baluev"`.
@@ -40,8 +39,7 @@
 use num_complex::Complex64;
 use rayon::prelude::*;
 
-use super::fft::{fft_plan, next_fast_len};
-use super::{FreqGrid, SEED_EVERY, SpectraError, SumMethod, check_grid};
+use super::{FreqGrid, SEED_EVERY, SpectraError, SumMethod, check_grid, nufft};
 use crate::simd;
 use crate::timeseries::TimeSeries;
 
@@ -530,198 +528,29 @@ unsafe fn kernel_m256(block: Block<'_>, out: &mut [Sums]) {
 // Fast sums: type-1 NUFFT by Gaussian gridding
 // ---------------------------------------------------------------------------------------------
 
-/// Half-width (grid cells each side) of the Gaussian spreading kernel for a target relative
-/// accuracy `rel_tol` of the power. At oversampling 2 the gridding error of a sum is about
-/// `exp(-0.75 pi m)` times `sum |strength|` for half-width `m` (Greengard & Lee 2004, Table 1:
-/// 6 digits at m = 6, 12 at m = 12). The power at the noise floor is a ratio of sums that are
-/// ~`sqrt(N)` times smaller than `sum |strength|`, so two more digits (and one for safety) are asked
-/// of the sums than of the power; the test `fast_matches_direct_*` checks the result.
-pub(crate) fn fast_half_width(rel_tol: f64) -> usize {
-    let digits = -rel_tol.log10() + 3.0;
-    (digits.ceil() as usize).clamp(3, 15)
-}
+/// How much finer than `rel_tol` the fast path asks the sums to be (relative to the normalised
+/// weights, `sum |w| = 1`; `sum |w y| <= sqrt(YY)` for the data sums). To first order a sum error
+/// `eps` moves the standard power by `<~ 4 eps (sqrt(z) + z) / (2 lambda_min)`, `lambda_min ~ 1/2`
+/// the smaller eigenvalue of the normal matrix, i.e. up to `~8 eps`; relative to a largest power
+/// `z_max` that can be as small as the noise level `~10/N`, the `sqrt(z)` term grows as
+/// `sqrt(N / z_max)`. The width bound of `nufft.rs` is itself pessimistic by a factor of ~10-100
+/// at the widths used (Greengard & Lee measure `e^{-2.36 w}` where it assumes `4 e^{-2.09 w}`),
+/// so two digits cover both; `fast_matches_direct_*` check the result.
+const FAST_SUM_MARGIN: f64 = 1e-2;
 
-/// Gaussian gridding plan for `modes` output modes on an oversampled periodic grid.
-struct Gridder {
-    /// Fine-grid size (>= 2 modes, 5-smooth for the FFT).
-    mr: usize,
-    /// Half-width of the kernel in cells.
-    msp: usize,
-    /// Gaussian parameter: kernel `exp(-x^2 / (4 tau))`.
-    tau: f64,
-    /// Cell size, rad.
-    h: f64,
-    /// `exp(-(l h)^2 / (4 tau))` for `l = -msp+1 ..= msp` (index `l + msp - 1`).
-    e3: Vec<f64>,
-    inv_h: f64,
-    inv_4tau: f64,
-    h_over_2tau: f64,
-}
-
-impl Gridder {
-    fn new(modes: usize, msp: usize) -> Gridder {
-        // At least twice the modes (oversampling 2) and room for the kernel to wrap only once.
-        let mr = next_fast_len((2 * modes).max(4 * msp + 4).max(8));
-        let r = mr as f64 / modes as f64;
-        let m = modes as f64;
-        let tau = std::f64::consts::PI * msp as f64 / (m * m * r * (r - 0.5));
-        let h = std::f64::consts::TAU / mr as f64;
-        let e3 = (-(msp as i64) + 1..=msp as i64)
-            .map(|l| {
-                let x = l as f64 * h;
-                (-x * x / (4.0 * tau)).exp()
-            })
-            .collect();
-        Gridder {
-            mr,
-            msp,
-            tau,
-            h,
-            e3,
-            inv_h: 1.0 / h,
-            inv_4tau: 1.0 / (4.0 * tau),
-            h_over_2tau: h / (2.0 * tau),
-        }
-    }
-
-    /// Kernel weights of a point at `x` in `[0, 2 pi)`: returns the first padded cell index and
-    /// fills `v` (length `2 msp`). Padded cell `q` is periodic cell `(q - msp) mod mr`.
-    #[inline(always)]
-    fn weights(&self, x: f64, v: &mut [f64]) -> usize {
-        let m0 = ((x * self.inv_h) as usize).min(self.mr - 1);
-        let delta = x - m0 as f64 * self.h;
-        let e1 = (-delta * delta * self.inv_4tau).exp();
-        let e2 = (delta * self.h_over_2tau).exp();
-        let inv = 1.0 / e2;
-        // Factorised Gaussian (Greengard & Lee): exp(-(delta - l h)^2/4tau) = e1 e2^l e3(l).
-        let msp = self.msp;
-        let mut p = e1;
-        for l in 0..msp {
-            v[msp - 1 + l] = p * self.e3[msp - 1 + l];
-            p *= e2;
-        }
-        v[2 * msp - 1] = p * self.e3[2 * msp - 1];
-        let mut p = e1 * inv;
-        for l in 1..msp {
-            v[msp - 1 - l] = p * self.e3[msp - 1 - l];
-            p *= inv;
-        }
-        // Cells l = -msp+1 ..= msp around m0, padded by msp.
-        m0 + 1
-    }
-
-    /// Spreads the points onto three padded grids: `(w, wy)` strengths at `x1` (one kernel
-    /// evaluation for both) and `w2` at `x2`.
-    /// On the instruction set of [`simd::isa`] (vectorised cell updates and kernel series).
-    fn spread(&self, pts: &[FastPoint]) -> [Vec<Complex64>; 3] {
-        spread_kernel(self, pts)
-    }
-
-    /// Plain multiplies and adds (no fusion on any instruction set), so every set of [`simd`]
-    /// gives the same bits.
-    #[inline(always)]
-    fn spread_generic(&self, pts: &[FastPoint]) -> [Vec<Complex64>; 3] {
-        let width = 2 * self.msp;
-        let len = self.mr + 2 * self.msp + 1;
-        let mut grids: [Vec<Complex64>; 3] = std::array::from_fn(|_| vec![Complex64::ZERO; len]);
-        let mut v = vec![0.0; width];
-        let add = |g: &mut [Complex64], c: Complex64, v: &[f64]| {
-            for (cell, &vl) in g.iter_mut().zip(v) {
-                // Plain mul + add: `mul_add` is a libm call without the FMA target feature.
-                cell.re += c.re * vl;
-                cell.im += c.im * vl;
-            }
-        };
-        let [g1, g2, g3] = &mut grids;
-        for p in pts {
-            let q = self.weights(p.x1, &mut v);
-            add(&mut g1[q..q + width], p.a_w, &v);
-            add(&mut g2[q..q + width], p.a_wy, &v);
-            let q = self.weights(p.x2, &mut v);
-            add(&mut g3[q..q + width], p.a_w2, &v);
-        }
-        grids
-    }
-
-    /// Deconvolution factors of modes `m = -kc .. modes - kc`: the trapezoid rule of the convolved
-    /// density divided by the Gaussian's transform `2 sqrt(pi tau) exp(-m^2 tau)`, i.e.
-    /// `F(m) = sqrt(pi/tau)/mr exp(m^2 tau) sum_p g_p e^{i m xi_p}`.
-    fn deconvolution(&self, modes: usize, kc: usize) -> Vec<f64> {
-        let scale = (std::f64::consts::PI / self.tau).sqrt() / self.mr as f64;
-        (0..modes)
-            .map(|k| {
-                let m = (k as i64 - kc as i64) as f64;
-                scale * (m * m * self.tau).exp()
-            })
-            .collect()
-    }
-
-    /// Folds a padded grid, transforms it, and returns `sum_j c_j exp(i m x_j)` for
-    /// `m = -kc .. modes - kc`.
-    fn finish(
-        &self,
-        padded: &[Complex64],
-        modes: usize,
-        kc: usize,
-        fft: &dyn rustfft::Fft<f64>,
-        deconv: &[f64],
-    ) -> Vec<Complex64> {
-        let (mr, msp) = (self.mr, self.msp);
-        // Padded cell q is cell (q - msp) mod mr; mr > 2 msp + 1 (see `new`), so the two
-        // overhangs wrap once.
-        let mut buf = padded[msp..msp + mr].to_vec();
-        for (b, p) in buf[mr - msp..].iter_mut().zip(&padded[..msp]) {
-            *b += p;
-        }
-        for (b, p) in buf.iter_mut().zip(&padded[msp + mr..]) {
-            *b += p;
-        }
-        // Inverse direction: sum_p g_p exp(+2 pi i m p / mr).
-        let mut scratch = vec![Complex64::ZERO; fft.get_inplace_scratch_len()];
-        fft.process_with_scratch(&mut buf, &mut scratch);
-        // Modes -kc..0 sit at the end of the FFT output, 0..modes-kc at its start.
-        let negative = buf[mr - kc..].iter();
-        let positive = buf[..modes - kc].iter();
-        negative
-            .chain(positive)
-            .zip(deconv)
-            .map(|(b, d)| b * d)
-            .collect()
-    }
-}
-
-simd::simd_dispatch!(
-    /// [`Gridder::spread_generic`] on the instruction set of [`simd::isa`].
-    fn spread_kernel / spread_kernel_on => spread_points(g: &Gridder, pts: &[FastPoint])
-        -> [Vec<Complex64>; 3]
-);
-
-#[inline(always)]
-fn spread_points(g: &Gridder, pts: &[FastPoint]) -> [Vec<Complex64>; 3] {
-    g.spread_generic(pts)
-}
-
-/// One point of the fast path: positions on the periodic NUFFT domain and strengths.
-struct FastPoint {
-    x1: f64,
-    x2: f64,
-    a_w: Complex64,
-    a_wy: Complex64,
-    a_w2: Complex64,
-}
-
-/// Points per parallel task of the fast path's preparation and spreading (each spreading task
-/// has its own grids, summed afterwards, so a few large tasks are best).
+/// Points per parallel task of the fast path's preparation.
 const FAST_MIN_POINTS_PER_TASK: usize = 4096;
 
+/// The six sums by the NUFFT: three complex sums, `sum w e^{i theta}`, `sum w y e^{i theta}`
+/// (one kernel evaluation for both) and `sum w e^{2 i theta}` at the doubled phase, in one pass.
 fn fast_sums(prep: &Prepared, grid: &FreqGrid, rel_tol: f64) -> Vec<Sums> {
     let modes = grid.n().max(2);
     let kc = grid.n() / 2;
-    let gridder = Gridder::new(modes, fast_half_width(rel_tol));
+    // A `rel_tol` too small for the rule runs at the widest kernel, the rounding floor.
+    let w = nufft::width_for(FAST_SUM_MARGIN * rel_tol, 1.0).unwrap_or(nufft::MAX_HALF_WIDTH);
     let f_c = grid.freq_cpd(kc);
-    let two_pi = std::f64::consts::TAU;
-    // x = 2 pi df t (mod 2 pi) and 2x; strengths carry the phase of the central frequency f_c.
-    let pts: Vec<FastPoint> = (0..prep.t_days.len())
+    // x = df t (mod 1) and 2x; strengths carry the phase of the central frequency f_c.
+    let pts: Vec<nufft::Point<2, 1>> = (0..prep.t_days.len())
         .into_par_iter()
         .with_min_len(FAST_MIN_POINTS_PER_TASK)
         .map(|j| {
@@ -729,42 +558,20 @@ fn fast_sums(prep: &Prepared, grid: &FreqGrid, rel_tol: f64) -> Vec<Sums> {
             let u = grid.df_cpd() * t;
             let (s, c) = sin_cos_cycles(f_c * t);
             let e = Complex64::new(c, s);
-            // Fractional parts in [0, 1] (1 only by rounding; `weights` clamps the cell).
+            // Fractional parts in [0, 1] (1 only by rounding; the plan clamps the cell).
             let frac = |v: f64| {
                 let r = v - round_fast(v);
                 if r < 0.0 { r + 1.0 } else { r }
             };
-            FastPoint {
-                x1: two_pi * frac(u),
-                x2: two_pi * frac(2.0 * u),
-                a_w: e * prep.w[j],
-                a_wy: e * prep.wy[j],
-                a_w2: e * e * prep.w[j],
+            nufft::Point {
+                x: frac(u),
+                a: [e * prep.w[j], e * prep.wy[j]],
+                x2: frac(2.0 * u),
+                b: [e * e * prep.w[j]],
             }
         })
         .collect();
-    let tasks = rayon::current_num_threads()
-        .min(pts.len().div_ceil(FAST_MIN_POINTS_PER_TASK))
-        .max(1);
-    let per_task = pts.len().div_ceil(tasks);
-    let grids = pts
-        .par_chunks(per_task)
-        .map(|chunk| gridder.spread(chunk))
-        .reduce_with(|mut a, b| {
-            for (ga, gb) in a.iter_mut().zip(&b) {
-                for (x, y) in ga.iter_mut().zip(gb) {
-                    *x += y;
-                }
-            }
-            a
-        })
-        .expect("a series has at least one point");
-    let fft = fft_plan(gridder.mr, rustfft::FftDirection::Inverse);
-    let deconv = gridder.deconvolution(modes, kc);
-    let spectra: Vec<Vec<Complex64>> = grids
-        .par_iter()
-        .map(|g| gridder.finish(g, modes, kc, fft.as_ref(), &deconv))
-        .collect();
+    let spectra = nufft::plan(modes, kc, w).transform(&pts, nufft::spread_two_doubled);
     let [g1, g2, g3] = [&spectra[0], &spectra[1], &spectra[2]];
     (0..grid.n())
         .map(|k| [g1[k].re, g1[k].im, g2[k].re, g2[k].im, g3[k].re, g3[k].im])
@@ -851,6 +658,7 @@ fn ln_gamma(x: f64) -> f64 {
 
 #[cfg(test)]
 mod tests {
+    use super::super::fft::next_fast_len;
     use super::*;
 
     #[test]
@@ -941,46 +749,6 @@ mod tests {
             assert_eq!(bits(&run(isa)), bits(&reference), "direct kernel on {isa}");
         }
         println!("{} instruction sets compared", simd::available().len());
-    }
-
-    /// The spreading of the fast path gives the scalar variant's bits on every instruction set
-    /// (seeded points, a width and size where the kernel wraps around the periodic grid).
-    #[test]
-    fn spreading_every_isa_same_bits() {
-        use rand::{RngExt, SeedableRng};
-        let mut rng = rand_pcg::Pcg64::seed_from_u64(21);
-        let gridder = Gridder::new(300, fast_half_width(1e-9));
-        let two_pi = std::f64::consts::TAU;
-        let mut c = || Complex64::new(rng.random::<f64>() - 0.5, rng.random::<f64>() - 0.5);
-        let strengths: Vec<[Complex64; 3]> = (0..500).map(|_| [c(), c(), c()]).collect();
-        let pts: Vec<FastPoint> = strengths
-            .iter()
-            .enumerate()
-            .map(|(k, a)| {
-                // Points near both ends of the period as well as inside.
-                let x = (k as f64 * 0.618_033_988_75).fract();
-                FastPoint {
-                    x1: two_pi * x,
-                    x2: two_pi * (2.0 * x).fract(),
-                    a_w: a[0],
-                    a_wy: a[1],
-                    a_w2: a[2],
-                }
-            })
-            .collect();
-        let bits = |g: [Vec<Complex64>; 3]| -> Vec<u64> {
-            g.iter()
-                .flatten()
-                .flat_map(|z| [z.re.to_bits(), z.im.to_bits()])
-                .collect()
-        };
-        // SAFETY: every set comes from `simd::available`.
-        let reference = bits(unsafe { spread_kernel_on(simd::Isa::Scalar, &gridder, &pts) });
-        assert!(reference.iter().any(|&b| b != 0));
-        for isa in simd::available() {
-            let got = bits(unsafe { spread_kernel_on(isa, &gridder, &pts) });
-            assert!(got == reference, "spreading on {isa}");
-        }
     }
 
     #[test]
