@@ -268,7 +268,7 @@ fn fast_matches_direct_on_random_data() {
     ] {
         let series = random_series(seed, n, span);
         let grid = FreqGrid::new(0.01, 0.1 / series.span_days(), nf).unwrap();
-        for rel_tol in [1e-3, 1e-6, 1e-9] {
+        for rel_tol in [1e-2, 1e-3, 1e-4, 1e-6, 1e-9] {
             let (e_peak, e_point) = fast_vs_direct(&series, &grid, rel_tol);
             println!(
                 "seed {seed} N {n} Nf {nf} rel_tol {rel_tol:e}: {e_peak:.2e} of max, pointwise {e_point:.2e}"
