@@ -531,15 +531,15 @@ unsafe fn kernel_m256(block: Block<'_>, out: &mut [Sums]) {
 /// How much finer than `rel_tol` the fast path asks the sums to be (relative to the normalised
 /// weights, `sum |w| = 1`; `sum |w y| <= sqrt(YY)` for the data sums). To first order a sum error
 /// `eps` moves the standard power by `<~ 4 eps (sqrt(z) + z) / (2 lambda_min)`, `lambda_min ~ 1/2`
-/// the smaller eigenvalue of the normal matrix: up to `~8 eps`, one digit. Relative to a largest
-/// power `z_max` as small as the noise level `~10/N` the `sqrt(z)` term grows further, as
-/// `sqrt(N / z_max)` (~30 at N = 1e4): a second digit, with the rest left to the pessimism of the
-/// width bound of `nufft.rs` (it assumes `4 e^{-2.09 w}` where Greengard & Lee measure
-/// `~e^{-2.36 w}`). The tests `fast_matches_direct_*` measure errors 500-10^4 x below `rel_tol`.
-/// (A margin of 0.1 would give the earlier empirical widths, one cell narrower, but moved the
-/// analysis's candidate seeds enough for two distant candidates of a real-data fit to trade
-/// ranks; 1e-2 leaves its report unchanged.)
-const FAST_SUM_MARGIN: f64 = 1e-2;
+/// the smaller eigenvalue of the normal matrix: up to `~8 eps`, hence one digit. Relative to a
+/// largest power `z_max` as small as the noise level `~10/N` the `sqrt(z)` term grows further, as
+/// `sqrt(N / z_max)`; that is left to the pessimism of the width bound of `nufft.rs` (it assumes
+/// `4 e^{-2.09 w}` where Greengard & Lee measure `~e^{-2.36 w}`, 10-100x less at the widths used;
+/// the tests `fast_matches_direct_*` measure errors 50-10^4 x below `rel_tol`, up to N = 25204).
+/// With this margin the rule gives the half-widths of the earlier empirical rule at
+/// `rel_tol` = 1e-3, 1e-4, 1e-6 and 1e-9 (6, 7, 9 and 12 cells), so the speed is kept; 1e-2 would
+/// cost a cell more (~20% on the large benchmark).
+const FAST_SUM_MARGIN: f64 = 0.1;
 
 /// Points per parallel task of the fast path's preparation.
 const FAST_MIN_POINTS_PER_TASK: usize = 4096;

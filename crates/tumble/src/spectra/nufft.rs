@@ -68,8 +68,9 @@ const RATE: f64 =
     std::f64::consts::TAU * (OVERSAMPLING as f64 - 1.0) / (2.0 * OVERSAMPLING as f64 - 1.0);
 
 /// Most chunks the points are spread in (each with its own grids, summed in order afterwards): a
-/// fixed number, so that the bits do not depend on the thread count.
-const SPREAD_TASKS: usize = 4;
+/// fixed number, so that the bits do not depend on the thread count. Two: each extra chunk costs
+/// its grids' allocation and summation, which on two cores outweighs the parallel spreading.
+const SPREAD_TASKS: usize = 2;
 
 /// Fewest points per spreading chunk (a chunk's grids cost a pass of their own to sum).
 const MIN_POINTS_PER_TASK: usize = 4096;
