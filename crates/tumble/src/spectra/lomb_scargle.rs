@@ -538,7 +538,10 @@ unsafe fn kernel_m256(block: Block<'_>, out: &mut [Sums]) {
 /// the tests `fast_matches_direct_*` measure errors 50-10^4 x below `rel_tol`, up to N = 25204).
 /// With this margin the rule gives the half-widths of the earlier empirical rule at
 /// `rel_tol` = 1e-3, 1e-4, 1e-6 and 1e-9 (6, 7, 9 and 12 cells), so the speed is kept; 1e-2 would
-/// cost a cell more (~20% on the large benchmark).
+/// cost a cell more (~20% on the large benchmark). Either is within `rel_tol`; the bits differ
+/// from the earlier engine's (Zachia's ALCDEF analysis then ranks two distant candidates, 7 and 8
+/// at Delta BIC ~89, the other way round: the fit from one seed pair, moved by 4e-12, ends in a
+/// neighbouring minimum).
 const FAST_SUM_MARGIN: f64 = 0.1;
 
 /// Points per parallel task of the fast path's preparation.
