@@ -369,20 +369,10 @@ fn run_kernel(block: Block<'_>, out: &mut [Sums]) {
 /// The CPU must support `isa` ([`simd::Isa::is_supported`]).
 unsafe fn run_kernel_on(isa: simd::Isa, block: Block<'_>, out: &mut [Sums]) {
     match isa {
+        // AVX-512 runs the 256-bit kernel too (its bits are the scalar twin's); a CPU with
+        // AVX-512F has AVX2 and FMA, so the one AVX2 entry serves both.
         #[cfg(target_arch = "x86_64")]
-        simd::Isa::Avx512Fma => {
-            /// # Safety
-            /// The CPU must have AVX-512F, AVX2 and FMA.
-            #[target_feature(enable = "avx512f,avx2,fma")]
-            unsafe fn avx512(block: Block<'_>, out: &mut [Sums]) {
-                // SAFETY: AVX2 and FMA are enabled here.
-                unsafe { kernel_m256(block, out) }
-            }
-            // SAFETY: the caller guarantees the CPU supports `isa`.
-            unsafe { avx512(block, out) }
-        }
-        #[cfg(target_arch = "x86_64")]
-        simd::Isa::Avx2Fma => {
+        simd::Isa::Avx512Fma | simd::Isa::Avx2Fma => {
             /// # Safety
             /// The CPU must have AVX2 and FMA.
             #[target_feature(enable = "avx2,fma")]
@@ -390,7 +380,7 @@ unsafe fn run_kernel_on(isa: simd::Isa, block: Block<'_>, out: &mut [Sums]) {
                 // SAFETY: AVX2 and FMA are enabled here.
                 unsafe { kernel_m256(block, out) }
             }
-            // SAFETY: the caller guarantees the CPU supports `isa`.
+            // SAFETY: the caller guarantees the CPU supports `isa`, which includes AVX2 + FMA.
             unsafe { avx2(block, out) }
         }
         _ => kernel_lanes(block, out),
