@@ -125,7 +125,7 @@ fn write_tables_and_plots(
         &out("periodogram.csv"),
         csv_text(
             &["freq_per_hour", "lomb_scargle_power"],
-            (0..pg.grid.n()).map(|k| vec![per_hour(pg.grid.freq_cpd(k)), pg.power[k]]),
+            (0..pg.grid.n()).map(|k| vec![per_hour(pg.grid.freq_cpd(k)), pg.values[k]]),
         )
         .as_bytes(),
     )?;

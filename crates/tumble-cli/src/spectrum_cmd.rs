@@ -168,8 +168,8 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
             let grid = FreqGrid::new(ps.grid.f0_cpd(), ps.grid.df_cpd(), keep)?;
             (
                 grid,
-                ps.power[..keep].to_vec(),
-                Some(ps.amplitude[..keep].to_vec()),
+                ps.power()[..keep].to_vec(),
+                ps.amplitude().map(|a| a[..keep].to_vec()),
                 None,
                 None,
             )
@@ -222,7 +222,7 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
                 resolution / args.oversampling,
             )?;
             let p = lomb_scargle(&series, &grid, &ls_opts)?;
-            (grid, p.power, None, None, None)
+            (grid, p.values, None, None, None)
         }
     };
 

@@ -632,9 +632,9 @@ fn run_case(k: usize, days: f64, seed: u64) -> Result<CaseResult, PaperError> {
         });
         Ok::<(), PaperError>(())
     };
-    let peaks = ideal_peaks(&grid, &ps.power[..keep], span).map_err(sp)?;
+    let peaks = ideal_peaks(&grid, &ps.power()[..keep], span).map_err(sp)?;
     push(DataKind::Ideal, &peaks, &id_opts)?;
-    let peaks = ideal_peaks(&grid, &ps_l.power[..keep], span).map_err(sp)?;
+    let peaks = ideal_peaks(&grid, &ps_l.power()[..keep], span).map_err(sp)?;
     push(DataKind::IdealLambert, &peaks, &id_opts)?;
 
     // Simulated observations and their spectra.
@@ -695,8 +695,8 @@ fn run_case(k: usize, days: f64, seed: u64) -> Result<CaseResult, PaperError> {
         ideal_time_days: times,
         ideal_mag: lc.mag,
         ideal_freq_cpd: grid.freqs_cpd(),
-        ideal_power: ps.power[..keep].to_vec(),
-        lambert_power: ps_l.power[..keep].to_vec(),
+        ideal_power: ps.power()[..keep].to_vec(),
+        lambert_power: ps_l.power()[..keep].to_vec(),
         observed: Observations {
             time_days: observed.t_days().to_vec(),
             mag: observed.mag().to_vec(),

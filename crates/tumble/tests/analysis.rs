@@ -328,6 +328,7 @@ mod series_input {
 mod summary {
     use tumble::analysis::summary::Published;
     use tumble::analysis::{AnalysisOptions, Source, study};
+    use tumble::inversion::{RotationModel, Seed, seeds_from_report, seeds_from_summary_json};
     use tumble::progress::NoProgress;
     use tumble::timeseries::TimeSeries;
 
@@ -465,5 +466,13 @@ mod summary {
         sorted.sort();
         assert_eq!(keys, sorted);
         assert!(keys.len() > 30 && keys.contains(&"published".to_string()));
+        // `tumble invert --analysis summary.json` reads this text back: its seeds are the
+        // report's ranked readings, bit for bit (JSON writes the shortest round-trip digits).
+        let expect: Vec<Seed> = seeds_from_report(&st.report, 3)
+            .into_iter()
+            .filter(|s| matches!(s.model, RotationModel::Tumbler(_)))
+            .collect();
+        assert!(!expect.is_empty(), "the two-period candidates have readings");
+        assert_eq!(seeds_from_summary_json(&text, 3).unwrap(), expect);
     }
 }

@@ -102,22 +102,10 @@ fn recognition_curves_count_by_hand() {
         ..RecoveryOptions::default()
     };
     let result = |i: usize, snr: f64, recognised: bool| CaseResult {
-        case: draw_case(&opts, i),
         n_points: 100,
         weakest_needed_snr: snr,
-        needed_lines: vec![],
         single_period_rejected: recognised,
-        verdict: None,
-        delta_bic: None,
-        f1_cpd: None,
-        f2_cpd: None,
-        lattice_from_fit: LatticeMatch::None,
-        lattice_from_terms: LatticeMatch::None,
-        true_reading_rank: None,
-        readings: 0,
-        indistinguishable_readings: 0,
-        notes: vec![],
-        error: None,
+        ..CaseResult::unscored(draw_case(&opts, i))
     };
     // log10 SNR bins [0, 0.5), [0.5, 1), [1, 1.5): SNR 2 (1 of 4 recognised), 5 (2 of 4),
     // 20 (3 of 4); none in the higher bins.

@@ -122,10 +122,10 @@ impl Spectrum {
             ..FftOptions::default()
         };
         let sp = fft_power_spectrum(&series, &opts).unwrap();
-        let max = sp.power.iter().copied().fold(0.0, f64::max);
+        let max = sp.values.iter().copied().fold(0.0, f64::max);
         Spectrum {
             df_cpd: sp.grid.df_cpd(),
-            rel_power: sp.power.iter().map(|p| p / max).collect(),
+            rel_power: sp.values.iter().map(|p| p / max).collect(),
         }
     }
 

@@ -76,7 +76,7 @@ fn noiseless_sine_on_a_bin_is_recovered_exactly() {
     // window tails bias the line by ~|mean| |W(f)|, which the exactness bound must allow:
     // |mean| <= amp |W(f)| ~ amp/(f T) by the Dirichlet kernel, so the bias is <~ amp/(f T)^2.
     let tol = 1e-9_f64.max(amp / (f * s.span_days()).powi(2));
-    assert!((c.amplitude - amp).abs() < tol, "{} vs {amp}", c.amplitude);
+    assert!((c.amplitude_mag - amp).abs() < tol, "{} vs {amp}", c.amplitude_mag);
     assert!(
         (c.phase_rad - phase).abs() < tol / amp,
         "{} vs {phase}",
@@ -120,12 +120,12 @@ fn multi_sine_with_nightly_gaps_is_recovered_and_aliases_removed() {
         let c = merged
             .iter()
             .filter(|c| (c.freq_cpd - f).abs() < 0.5 * res)
-            .max_by(|x, y| x.amplitude.total_cmp(&y.amplitude))
+            .max_by(|x, y| x.amplitude_mag.total_cmp(&y.amplitude_mag))
             .expect("a component near every injected frequency");
-        let (df_res, da) = ((c.freq_cpd - f) / res, (c.amplitude - a) / a);
+        let (df_res, da) = ((c.freq_cpd - f) / res, (c.amplitude_mag - a) / a);
         eprintln!(
             "f {f}: found {:.5} c/d ({df_res:+.4} /T), amplitude {:.4} ({da:+.4})",
-            c.freq_cpd, c.amplitude
+            c.freq_cpd, c.amplitude_mag
         );
         assert!(df_res.abs() <= 0.1 && da.abs() <= 0.1);
     }
@@ -216,7 +216,7 @@ fn noise_threshold_stops_and_progress_completes() {
     )
     .unwrap();
     assert_eq!(fast.iterations, r.iterations);
-    assert!((fast.components[0].amplitude - r.components[0].amplitude).abs() < 1e-8);
+    assert!((fast.components[0].amplitude_mag - r.components[0].amplitude_mag).abs() < 1e-8);
 }
 
 #[test]
@@ -344,9 +344,9 @@ fn five_strongest_are_true(name: &str, method: SumMethod) {
         eprintln!(
             "{name}: {:.5} c/d amp {:.4} -> key {f} ({a}): {:+.4}/T, amplitude {:+.3}",
             c.freq_cpd,
-            c.amplitude,
+            c.amplitude_mag,
             (c.freq_cpd - f) / res,
-            (c.amplitude - a) / a
+            (c.amplitude_mag - a) / a
         );
         assert!(
             (c.freq_cpd - f).abs() <= 0.1 * res,

@@ -259,7 +259,7 @@ fn fft_power_matches_direct_sum_on_even_sampling() {
         let dp = d.power();
         let scale = dp.iter().cloned().fold(0.0, f64::max);
         let err = ps
-            .power
+            .values
             .iter()
             .zip(&dp)
             .map(|(a, b)| (a - b).abs())
@@ -284,12 +284,15 @@ fn fft_amplitude_of_a_sine_on_a_bin() {
         .map(|t| 0.25 * (TAU * f_bin * t + 0.3).cos())
         .collect();
     let s = TimeSeries::new(t, mag, None).unwrap();
-    let plain = fft_power_spectrum(&s, &FftOptions::default()).unwrap();
+    let plain = fft_power_spectrum(&s, &FftOptions::default())
+        .unwrap()
+        .amplitude()
+        .unwrap();
     // On a bin the rectangular window has no leakage: exact to rounding.
     assert!(
-        (plain.amplitude[123] - 0.25).abs() < 1e-12,
+        (plain[123] - 0.25).abs() < 1e-12,
         "{}",
-        plain.amplitude[123]
+        plain[123]
     );
     let hann = fft_power_spectrum(
         &s,
@@ -298,13 +301,15 @@ fn fft_amplitude_of_a_sine_on_a_bin() {
             ..FftOptions::default()
         },
     )
+    .unwrap()
+    .amplitude()
     .unwrap();
     // Hann (symmetric, over N-1 steps) is off-bin by 1/(N-1) of a bin: the coherent-gain normalisation
     // is right to O(1/N).
     assert!(
-        (hann.amplitude[123] - 0.25).abs() < 0.25 * 5.0 / n as f64,
+        (hann[123] - 0.25).abs() < 0.25 * 5.0 / n as f64,
         "{}",
-        hann.amplitude[123]
+        hann[123]
     );
 }
 
@@ -380,7 +385,7 @@ fn benchmark_ideal_set_is_even_at_the_default_tolerance() {
     let ps = fft_power_spectrum(&s, &FftOptions::default()).unwrap();
     // The strongest term of the answer key, 0.30 mag at 11.696 c/d.
     let k = ps
-        .power
+        .values
         .iter()
         .enumerate()
         .max_by(|a, b| a.1.total_cmp(b.1))

@@ -97,7 +97,7 @@ fn agrees_with_astropy_on_committed_data() {
             let p = lomb_scargle(&series, &grid, &opts).unwrap();
             let scale = max_abs(reference);
             let err = p
-                .power
+                .values
                 .iter()
                 .zip(reference)
                 .map(|(a, b)| (a - b).abs())
@@ -222,7 +222,7 @@ fn direct_sums_match_naive_reference() {
     );
     let scale = max_abs(&naive);
     let err = p
-        .power
+        .values
         .iter()
         .zip(&naive)
         .map(|(a, b)| (a - b).abs())
@@ -231,7 +231,7 @@ fn direct_sums_match_naive_reference() {
     println!("direct vs naive: {err:e} of the largest power");
     assert!(err <= DIRECT_VS_NAIVE_TOL, "direct vs naive: {err:e}");
     assert!(
-        p.power.iter().all(|&z| (0.0..=1.0).contains(&z)),
+        p.values.iter().all(|&z| (0.0..=1.0).contains(&z)),
         "standard power outside [0, 1]"
     );
 }
@@ -246,10 +246,10 @@ fn fast_vs_direct(series: &TimeSeries, grid: &FreqGrid, rel_tol: f64) -> (f64, f
         ..Default::default()
     };
     let fast = lomb_scargle(series, grid, &opts).unwrap();
-    let scale = max_abs(&direct.power);
+    let scale = max_abs(&direct.values);
     let mut max_rel_to_peak = 0.0f64;
     let mut max_pointwise = 0.0f64;
-    for (a, b) in fast.power.iter().zip(&direct.power) {
+    for (a, b) in fast.values.iter().zip(&direct.values) {
         let d = (a - b).abs();
         max_rel_to_peak = max_rel_to_peak.max(d / scale);
         if *b >= 1e-3 * scale {
@@ -325,15 +325,15 @@ fn noiseless_sine_gives_unit_power_and_origin_does_not_matter() {
     let grid = FreqGrid::new(2.0, 0.01, 101).unwrap(); // f_true is grid point 50
     let p = lomb_scargle(&series, &grid, &LombScargleOptions::default()).unwrap();
     // A perfect fit: chi2 = 0 up to rounding of sums of O(1) terms (~N eps).
-    assert!((p.power[50] - 1.0).abs() < 1e-12, "{}", p.power[50]);
+    assert!((p.values[50] - 1.0).abs() < 1e-12, "{}", p.values[50]);
     // Shift the origin by 1000.25 d (exact in binary): t + 1000.25 rounds to ~1e-13 d, a phase
     // change of 2 pi * 3 c/d * 1e-13 ~ 2e-12 rad, so the power must agree to ~1e-10.
     let shifted = TimeSeries::new(t.iter().map(|t| t + 1000.25).collect(), y, None).unwrap();
     let q = lomb_scargle(&shifted, &grid, &LombScargleOptions::default()).unwrap();
     let err = p
-        .power
+        .values
         .iter()
-        .zip(&q.power)
+        .zip(&q.values)
         .map(|(a, b)| (a - b).abs())
         .fold(0.0, f64::max);
     assert!(err < 1e-10, "origin shift changed the power by {err:e}");
@@ -397,7 +397,7 @@ fn peaks_of_small_find_the_strong_answer_key_terms() {
     // T = 29.32986 d (the last kept slot of night 29): 1 + (20 - 0.01) / (0.1 / T) = 5864.04.
     assert_eq!(grid.n(), 5864);
     let ls = lomb_scargle(&series, &grid, &LombScargleOptions::default()).unwrap();
-    let peaks = find_peaks(&grid, &ls.power, None, &PeakOptions::for_span(span)).unwrap();
+    let peaks = find_peaks(&grid, &ls.values, None, &PeakOptions::for_span(span)).unwrap();
     // A single-sinusoid periodogram of a multi-term signal is pulled by the other terms' leakage;
     // in `small` three terms have an alias of another term within one resolution element (README),
     // and 7.876 is pulled by 0.34/T. Half a resolution element still names each term uniquely
@@ -456,7 +456,7 @@ fn fast_large_bench_data_finds_the_same_peaks() {
         "window sidelobes of large: {:?}",
         tumble::spectra::window_sidelobes(&wgrid, &wpow).unwrap()
     );
-    let peaks = find_peaks(&grid, &ls.power, window, &PeakOptions::for_span(span)).unwrap();
+    let peaks = find_peaks(&grid, &ls.values, window, &PeakOptions::for_span(span)).unwrap();
     // The main lobe's first sidelobe (~1.43/T) of the strongest term is flagged, not a new term,
     // and as leakage (the sinc^2 lobe of the span, first at 1.4303/T), not as a window alias.
     let side = peaks.iter().find(|p| {

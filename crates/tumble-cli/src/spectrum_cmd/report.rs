@@ -60,7 +60,7 @@ pub(super) fn write_clean_files(out: &dyn Fn(&str) -> PathBuf, r: &CleanResult) 
     let comps = r
         .components
         .iter()
-        .map(|c| vec![c.freq_cpd, c.amplitude, c.phase_rad]);
+        .map(|c| vec![c.freq_cpd, c.amplitude_mag, c.phase_rad]);
     write_atomic(
         &out("components.csv"),
         csv_text(&["freq_cpd", "amplitude", "phase_rad"], comps).as_bytes(),

@@ -297,7 +297,7 @@ pub fn prewhiten(data: &FitData, fmin_cpd: f64, fmax_cpd: f64) -> Vec<LineEstima
             break;
         };
         let Some((k, _)) = pg
-            .power
+            .values
             .iter()
             .enumerate()
             .max_by(|a, b| a.1.total_cmp(b.1))

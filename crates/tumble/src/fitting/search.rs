@@ -21,7 +21,7 @@ use super::model::{self, Layout, min_combination_cpd, terms};
 use super::{Fit, FitData, FitError, fit};
 use crate::progress::Progress;
 use crate::spectra::{
-    FreqGrid, LombScargleOptions, LsMethod, Peak, PeakOptions, Periodogram, find_peaks,
+    FreqGrid, LombScargleOptions, LsMethod, Peak, PeakOptions, Spectrum, find_peaks,
     lomb_scargle,
 };
 use crate::timeseries::TimeSeries;
@@ -192,7 +192,7 @@ impl Candidate {
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Analysis {
     /// The seed periodogram (generalised Lomb-Scargle, standard normalisation).
-    pub periodogram: Periodogram,
+    pub periodogram: Spectrum,
     pub peaks: Vec<Peak>,
     /// Base-frequency candidates, c/d.
     pub bases_cpd: Vec<f64>,
@@ -292,7 +292,7 @@ pub fn analyze(
     peak_opts.max_peaks = opts.seed_peaks.max(1);
     peak_opts.noise_window_cpd = peak_opts.noise_window_cpd.max(8.0 * res);
     let peaks = if opts.seed_peaks > 0 {
-        find_peaks(&periodogram.grid, &periodogram.power, None, &peak_opts)?
+        find_peaks(&periodogram.grid, periodogram.power(), None, &peak_opts)?
     } else {
         Vec::new()
     };

@@ -802,6 +802,28 @@ pub struct CaseResult {
 }
 
 impl CaseResult {
+    /// The result of `case` before it is scored: nothing observed, nothing found.
+    pub fn unscored(case: Case) -> CaseResult {
+        CaseResult {
+            case,
+            n_points: 0,
+            weakest_needed_snr: 0.0,
+            needed_lines: Vec::new(),
+            single_period_rejected: false,
+            verdict: None,
+            delta_bic: None,
+            f1_cpd: None,
+            f2_cpd: None,
+            lattice_from_fit: LatticeMatch::None,
+            lattice_from_terms: LatticeMatch::None,
+            true_reading_rank: None,
+            readings: 0,
+            indistinguishable_readings: 0,
+            notes: Vec::new(),
+            error: None,
+        }
+    }
+
     /// A tumbler recognised: the single period rejected.
     pub fn recognised(&self) -> bool {
         self.single_period_rejected
@@ -810,24 +832,7 @@ impl CaseResult {
 
 /// Run one case.
 pub fn run_case(opts: &RecoveryOptions, case: Case) -> CaseResult {
-    let mut result = CaseResult {
-        case,
-        n_points: 0,
-        weakest_needed_snr: 0.0,
-        needed_lines: Vec::new(),
-        single_period_rejected: false,
-        verdict: None,
-        delta_bic: None,
-        f1_cpd: None,
-        f2_cpd: None,
-        lattice_from_fit: LatticeMatch::None,
-        lattice_from_terms: LatticeMatch::None,
-        true_reading_rank: None,
-        readings: 0,
-        indistinguishable_readings: 0,
-        notes: Vec::new(),
-        error: None,
-    };
+    let mut result = CaseResult::unscored(case);
     if let Err(e) = score(opts, &mut result) {
         result.error = Some(e);
     }

@@ -12,7 +12,7 @@ use num_complex::Complex64;
 use rayon::prelude::*;
 
 use super::direct::{Prepared, dirty_and_window_direct, hermitian_sum};
-use super::{ComplexSpectrum, FreqGrid, SpectraError, SumMethod};
+use super::{FreqGrid, SpectraError, Spectrum, SpectrumKind, SumMethod};
 use super::{MAX_GRID_LEN, check_grid};
 use crate::progress::Progress;
 use crate::timeseries::TimeSeries;
@@ -64,7 +64,7 @@ impl Default for CleanOptions {
 pub struct CleanComponent {
     pub freq_cpd: f64,
     /// Of the real sinusoid, mag.
-    pub amplitude: f64,
+    pub amplitude_mag: f64,
     /// At `t_ref_days` of the result, rad.
     pub phase_rad: f64,
 }
@@ -89,7 +89,7 @@ pub struct CleanResult {
     pub clean_power: Vec<f64>,
     pub residual_power: Vec<f64>,
     /// Over `0..=2 fmax` (Hermitian: `W(-nu) = W*(nu)`).
-    pub window: ComplexSpectrum,
+    pub window: Spectrum<Complex64>,
     /// Merged per frequency bin, strongest first.
     pub components: Vec<CleanComponent>,
     /// Standard deviation of the Gaussian clean beam (in the complex amplitude), c/d.
@@ -114,7 +114,7 @@ impl CleanResult {
     pub fn merged_components(&self, radius_cpd: f64) -> Vec<CleanComponent> {
         let at_mid = |c: &CleanComponent| {
             Complex64::from_polar(
-                0.5 * c.amplitude,
+                0.5 * c.amplitude_mag,
                 c.phase_rad + std::f64::consts::TAU * c.freq_cpd * self.t_mid_rel_days,
             )
         };
@@ -130,20 +130,20 @@ impl CleanResult {
                 if !used[j] && (c.freq_cpd - head.freq_cpd).abs() <= radius_cpd {
                     used[j] = true;
                     sum += at_mid(c);
-                    weight += c.amplitude;
-                    moment += c.amplitude * c.freq_cpd;
+                    weight += c.amplitude_mag;
+                    moment += c.amplitude_mag * c.freq_cpd;
                 }
             }
             let freq = moment / weight;
             out.push(CleanComponent {
                 freq_cpd: freq,
-                amplitude: 2.0 * sum.norm(),
+                amplitude_mag: 2.0 * sum.norm(),
                 phase_rad: wrap_phase(
                     sum.arg() - std::f64::consts::TAU * freq * self.t_mid_rel_days,
                 ),
             });
         }
-        out.sort_by(|a, b| b.amplitude.total_cmp(&a.amplitude));
+        out.sort_by(|a, b| b.amplitude_mag.total_cmp(&a.amplitude_mag));
         out
     }
 }
@@ -418,11 +418,11 @@ pub fn clean(
         .filter(|(_, c)| **c != Complex64::ZERO)
         .map(|(p, c)| CleanComponent {
             freq_cpd: grid.freq_cpd(p),
-            amplitude: 2.0 * c.norm(),
+            amplitude_mag: 2.0 * c.norm(),
             phase_rad: wrap_phase(c.arg()),
         })
         .collect();
-    components.sort_by(|a, b| b.amplitude.total_cmp(&a.amplitude));
+    components.sort_by(|a, b| b.amplitude_mag.total_cmp(&a.amplitude_mag));
 
     let power = |v: &[Complex64]| v.iter().map(|z| z.norm_sqr()).collect::<Vec<f64>>();
     Ok(CleanResult {
@@ -430,9 +430,10 @@ pub fn clean(
         dirty_power: power(&dirty),
         clean_power: power(&restored),
         residual_power: power(&residual),
-        window: ComplexSpectrum {
+        window: Spectrum {
             grid: wgrid,
             values: w,
+            kind: SpectrumKind::Window,
             t_ref_days: prep.t_ref_days,
         },
         components,

@@ -17,7 +17,8 @@
 use num_complex::Complex64;
 use rayon::prelude::*;
 
-use super::{FreqGrid, SpectraError, check_grid, nufft};
+use super::{FreqGrid, SpectraError, Spectrum, SpectrumKind, check_grid, nufft};
+use super::phasor::sin_cos_turns;
 use crate::simd::{self, Isa};
 use crate::timeseries::TimeSeries;
 
@@ -37,28 +38,6 @@ const LANES: usize = 8;
 /// deconvolution, sits near 1e-13 of sum |q|), so [`SumMethod::Fast`] falls back to the direct
 /// sum.
 pub(crate) const FAST_MIN_REL_TOL: f64 = 1e-11;
-
-/// A complex spectrum on a uniform frequency grid.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ComplexSpectrum {
-    pub grid: FreqGrid,
-    pub values: Vec<Complex64>,
-    /// Time origin of the phases (the first time of the series), days.
-    pub t_ref_days: f64,
-}
-
-impl ComplexSpectrum {
-    /// `|v|^2` at every frequency.
-    pub fn power(&self) -> Vec<f64> {
-        self.values.iter().map(|v| v.norm_sqr()).collect()
-    }
-
-    /// `2 |v|`: for the dirty spectrum, the amplitude (mag) of an isolated sinusoid at that
-    /// frequency.
-    pub fn amplitude(&self) -> Vec<f64> {
-        self.values.iter().map(|v| 2.0 * v.norm()).collect()
-    }
-}
 
 /// How the Fourier sums are evaluated: one enum for the dirty spectrum, the window, CLEAN and
 /// Lomb-Scargle (which accepts `rel_tol` in `(0, 0.01]` only, see [`super::lomb_scargle()`]).
@@ -100,10 +79,10 @@ pub fn dirty_spectrum(
     series: &TimeSeries,
     grid: &FreqGrid,
     method: SumMethod,
-) -> Result<ComplexSpectrum, SpectraError> {
+) -> Result<Spectrum<Complex64>, SpectraError> {
     let prep = Prepared::new(series, "the dirty spectrum")?;
     let weights = prep.centred_weights(series);
-    spectrum(&prep, &weights, grid, method)
+    spectrum(&prep, &weights, grid, method, SpectrumKind::Dirty)
 }
 
 /// The spectral window `W(nu)` of Roberts et al. (1987) on `grid` (any sign of frequency).
@@ -111,10 +90,10 @@ pub fn spectral_window(
     series: &TimeSeries,
     grid: &FreqGrid,
     method: SumMethod,
-) -> Result<ComplexSpectrum, SpectraError> {
+) -> Result<Spectrum<Complex64>, SpectraError> {
     let prep = Prepared::new(series, "the spectral window")?;
     let weights = vec![1.0 / series.len() as f64; series.len()];
-    spectrum(&prep, &weights, grid, method)
+    spectrum(&prep, &weights, grid, method, SpectrumKind::Window)
 }
 
 /// Times relative to the first one, after validation.
@@ -150,13 +129,15 @@ fn spectrum(
     weights: &[f64],
     grid: &FreqGrid,
     method: SumMethod,
-) -> Result<ComplexSpectrum, SpectraError> {
+    kind: SpectrumKind,
+) -> Result<Spectrum<Complex64>, SpectraError> {
     method.validate()?;
     check_grid(grid)?;
     let values = hermitian_sum(&prep.tau_days, weights, grid, method);
-    Ok(ComplexSpectrum {
+    Ok(Spectrum {
         grid: *grid,
         values,
+        kind,
         t_ref_days: prep.t_ref_days,
     })
 }
@@ -227,13 +208,6 @@ pub(crate) fn uniform_sum(
         }
         _ => direct_sum(tau, q, grid),
     }
-}
-
-/// `(sin, cos)` of `2 pi x` for `x` in turns, reduced to `[-1/2, 1/2]` first (exactly: `x - round(x)`
-/// has no rounding), so that large arguments keep their digits.
-#[inline]
-pub(crate) fn sin_cos_turns(x_turns: f64) -> (f64, f64) {
-    (std::f64::consts::TAU * (x_turns - x_turns.round())).sin_cos()
 }
 
 /// Direct sum `sum_r q_r exp(-2 pi i nu_k tau_r)` on a uniform grid.

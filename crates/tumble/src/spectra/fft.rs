@@ -4,11 +4,11 @@
 use num_complex::Complex64;
 use realfft::RealFftPlanner;
 
-use super::{FreqGrid, SpectraError};
+use super::{FreqGrid, SpectraError, Spectrum, SpectrumKind};
 use crate::timeseries::TimeSeries;
 
 /// Taper applied before the transform.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub enum Taper {
     #[default]
     None,
@@ -39,17 +39,6 @@ impl Default for FftOptions {
             cadence_rel_tol: DEFAULT_CADENCE_REL_TOL,
         }
     }
-}
-
-/// A real power spectrum on a uniform grid.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PowerSpectrum {
-    pub grid: FreqGrid,
-    /// `|X_k / sum w|^2` (`= |D(f_k)|^2` without taper).
-    pub power: Vec<f64>,
-    /// Amplitude (mag) of a sinusoid at that frequency: `2 |X_k| / sum w`, `|X_k| / sum w` at 0 and
-    /// at the Nyquist frequency (where the sinusoid and its mirror coincide).
-    pub amplitude: Vec<f64>,
 }
 
 /// Smallest `2^a 3^b 5^c >= n` (sizes rustfft handles with its fastest butterflies): the length
@@ -85,11 +74,12 @@ pub(crate) fn fft_plan(
     guard.plan_fft(len, direction)
 }
 
-/// The FFT power spectrum of an evenly sampled series (mean subtracted), `0..=` Nyquist.
+/// The FFT power spectrum of an evenly sampled series (mean subtracted), `0..=` Nyquist:
+/// `|X_k / sum w|^2` ([`SpectrumKind::Fft`]; [`Spectrum::amplitude`] gives the amplitudes).
 pub fn fft_power_spectrum(
     series: &TimeSeries,
     opts: &FftOptions,
-) -> Result<PowerSpectrum, SpectraError> {
+) -> Result<Spectrum<f64>, SpectraError> {
     if opts.zero_pad_factor == 0 {
         return Err(SpectraError::InvalidParameter {
             name: "zero_pad_factor",
@@ -154,27 +144,18 @@ pub fn fft_power_spectrum(
     let mut spectrum = vec![Complex64::ZERO; len / 2 + 1];
     fft.process(&mut input, &mut spectrum)
         .expect("buffer lengths come from the plan");
-    let nyquist = (len % 2 == 0).then_some(len / 2);
     let power = spectrum
         .iter()
         .map(|x| x.norm_sqr() / (wsum * wsum))
         .collect();
-    let amplitude = spectrum
-        .iter()
-        .enumerate()
-        .map(|(k, x)| {
-            let one_sided = if k == 0 || Some(k) == nyquist {
-                1.0
-            } else {
-                2.0
-            };
-            one_sided * x.norm() / wsum
-        })
-        .collect();
     let mean_step_days = series.span_days() / (n - 1) as f64;
-    Ok(PowerSpectrum {
+    Ok(Spectrum {
         grid: FreqGrid::new(0.0, 1.0 / (len as f64 * mean_step_days), len / 2 + 1)?,
-        power,
-        amplitude,
+        values: power,
+        kind: SpectrumKind::Fft {
+            taper: opts.taper,
+            transform_len: len,
+        },
+        t_ref_days: t[0],
     })
 }

@@ -39,7 +39,10 @@
 use num_complex::Complex64;
 use rayon::prelude::*;
 
-use super::{FreqGrid, SEED_EVERY, SpectraError, SumMethod, check_grid, nufft};
+use super::{
+    FreqGrid, SEED_EVERY, SpectraError, Spectrum, SpectrumKind, SumMethod, check_grid, nufft,
+};
+use super::phasor::{round_fast, sin_cos_turns};
 use crate::simd;
 use crate::timeseries::TimeSeries;
 
@@ -90,13 +93,6 @@ impl Default for LombScargleOptions {
     }
 }
 
-/// A periodogram on a uniform grid.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct Periodogram {
-    pub grid: FreqGrid,
-    pub power: Vec<f64>,
-}
-
 /// Points per block of the direct sums: the block's state (8 arrays of 512 doubles, 32 kB) stays
 /// in L1/L2 while the block sweeps its frequencies.
 const POINT_BLOCK: usize = 512;
@@ -112,8 +108,11 @@ const KERNEL_LANES: usize = 4;
 /// The six sums at one frequency: `[C, S, YC, YS, C2, S2]`.
 type Sums = [f64; 6];
 
-/// Data prepared once per periodogram.
-struct Prepared {
+/// The weighted data of one periodogram. Not the dirty spectrum's `direct::Prepared`: that one
+/// measures times from the first point, the origin of its complex values' phases, while a power
+/// does not depend on the origin, so the mid-time is taken here, which halves the largest `|t|`
+/// the seeds and the NUFFT see.
+struct Weighted {
     /// Times minus the mid-time, days.
     t_days: Vec<f64>,
     /// Normalised weights (sum 1).
@@ -127,7 +126,7 @@ struct Prepared {
     floating_mean: bool,
 }
 
-fn prepare(series: &TimeSeries, opts: &LombScargleOptions) -> Result<Prepared, SpectraError> {
+fn prepare(series: &TimeSeries, opts: &LombScargleOptions) -> Result<Weighted, SpectraError> {
     // Three parameters with the floating mean (mean, cos, sin), two without.
     let minimum = if opts.floating_mean { 3 } else { 2 };
     series.require("the Lomb-Scargle periodogram", minimum)?;
@@ -167,7 +166,7 @@ fn prepare(series: &TimeSeries, opts: &LombScargleOptions) -> Result<Prepared, S
             reason: "the magnitudes are constant: the periodogram is undefined",
         });
     }
-    Ok(Prepared {
+    Ok(Weighted {
         t_days: t.iter().map(|t| t - t_mid).collect(),
         w,
         wy,
@@ -185,7 +184,7 @@ pub fn lomb_scargle(
     series: &TimeSeries,
     grid: &FreqGrid,
     opts: &LombScargleOptions,
-) -> Result<Periodogram, SpectraError> {
+) -> Result<Spectrum<f64>, SpectraError> {
     check_grid(grid)?;
     if let LsMethod::Fast { rel_tol } = opts.method
         && !(rel_tol.is_finite() && rel_tol > 0.0 && rel_tol <= 0.01)
@@ -212,7 +211,14 @@ pub fn lomb_scargle(
             )
         })
         .collect();
-    Ok(Periodogram { grid: *grid, power })
+    Ok(Spectrum {
+        grid: *grid,
+        values: power,
+        kind: SpectrumKind::LombScargle {
+            normalization: opts.normalization,
+        },
+        t_ref_days: series.t_days()[0],
+    })
 }
 
 /// `P`, the weighted chi^2 reduction by the best sinusoid (per unit total weight).
@@ -245,7 +251,7 @@ fn chi2_reduction(s: &Sums, floating_mean: bool) -> f64 {
     }
 }
 
-fn normalise(p: f64, prep: &Prepared, normalization: LsNormalization) -> f64 {
+fn normalise(p: f64, prep: &Weighted, normalization: LsNormalization) -> f64 {
     // Rounding can push p a hair above yy at a perfect fit.
     let z = (p / prep.yy).min(1.0);
     match normalization {
@@ -256,54 +262,11 @@ fn normalise(p: f64, prep: &Prepared, normalization: LsNormalization) -> f64 {
     }
 }
 
-/// The nearest integer to `x` (ties either way). `f64::round` is a libm call on baseline x86-64
-/// (no SSE4.1); adding and subtracting 1.5 * 2^52 rounds exactly in the FPU for |x| < 2^51.
-#[inline(always)]
-fn round_fast(x: f64) -> f64 {
-    const MAGIC: f64 = 6755399441055744.0; // 1.5 * 2^52
-    if x.abs() < 2251799813685248.0 {
-        (x + MAGIC) - MAGIC
-    } else {
-        x.round()
-    }
-}
-
-/// `(sin, cos)` of `2 pi x` for x in cycles, to ~1 ulp, without a libm call (the direct sums
-/// re-seed ~N Nf / SEED_EVERY phasors; libm's `sin` + `cos` cost as much as the sums there).
-///
-/// The whole cycles and then the quarter cycles `q` are removed exactly (`x - round(x)` and
-/// `r - q/4` are exact in binary), leaving `|2 pi r'| <= pi/4`, where the Taylor series of sin to
-/// `x^17` and of cos to `x^16` are truncated below 6e-17 relative ((pi/4)^18/18!, (pi/4)^16/17!).
-#[inline]
-pub(crate) fn sin_cos_cycles(x: f64) -> (f64, f64) {
-    let r = x - round_fast(x);
-    let q = round_fast(4.0 * r);
-    let a = std::f64::consts::TAU * (r - 0.25 * q);
-    let z = a * a;
-    // Nested Taylor forms: sin a = a (1 - z/(2 3) (1 - z/(4 5) (...))), likewise cos.
-    let mut sp = 1.0 - z * (1.0 / 272.0);
-    for d in [210.0, 156.0, 110.0, 72.0, 42.0, 20.0, 6.0] {
-        sp = 1.0 - z / d * sp;
-    }
-    let sn = a * sp;
-    let mut cp = 1.0 - z * (1.0 / 240.0);
-    for d in [182.0, 132.0, 90.0, 56.0, 30.0, 12.0] {
-        cp = 1.0 - z / d * cp;
-    }
-    let cs = 1.0 - 0.5 * z * cp;
-    match (q as i64).rem_euclid(4) {
-        0 => (sn, cs),
-        1 => (cs, -sn),
-        2 => (-sn, -cs),
-        _ => (-cs, sn),
-    }
-}
-
 // ---------------------------------------------------------------------------------------------
 // Direct sums
 // ---------------------------------------------------------------------------------------------
 
-fn direct_sums(prep: &Prepared, grid: &FreqGrid) -> Vec<Sums> {
+fn direct_sums(prep: &Weighted, grid: &FreqGrid) -> Vec<Sums> {
     let n_pad = prep.t_days.len().div_ceil(LANES) * LANES;
     // Padding points carry zero weight, so they add nothing to any sum.
     let pad = |v: &[f64]| {
@@ -315,7 +278,7 @@ fn direct_sums(prep: &Prepared, grid: &FreqGrid) -> Vec<Sums> {
     let w = pad(&prep.w);
     let wy = pad(&prep.wy);
     let (sd, cd): (Vec<f64>, Vec<f64>) =
-        t.iter().map(|&t| sin_cos_cycles(grid.df_cpd() * t)).unzip();
+        t.iter().map(|&t| sin_cos_turns(grid.df_cpd() * t)).unzip();
     let mut out = vec![[0.0; 6]; grid.n()];
     out.par_chunks_mut(SEED_EVERY)
         .enumerate()
@@ -327,7 +290,7 @@ fn direct_sums(prep: &Prepared, grid: &FreqGrid) -> Vec<Sums> {
                 let end = (start + POINT_BLOCK).min(n_pad);
                 let len = end - start;
                 for (i, (c, s)) in c[..len].iter_mut().zip(&mut s[..len]).enumerate() {
-                    (*s, *c) = sin_cos_cycles(f_start * t[start + i]);
+                    (*s, *c) = sin_cos_turns(f_start * t[start + i]);
                 }
                 let block = Block {
                     c: &mut c[..len],
@@ -539,7 +502,7 @@ const FAST_MIN_POINTS_PER_TASK: usize = 4096;
 
 /// The six sums by the NUFFT: three complex sums, `sum w e^{i theta}`, `sum w y e^{i theta}`
 /// (one kernel evaluation for both) and `sum w e^{2 i theta}` at the doubled phase, in one pass.
-fn fast_sums(prep: &Prepared, grid: &FreqGrid, rel_tol: f64) -> Vec<Sums> {
+fn fast_sums(prep: &Weighted, grid: &FreqGrid, rel_tol: f64) -> Vec<Sums> {
     let modes = grid.n().max(2);
     let kc = grid.n() / 2;
     // A `rel_tol` too small for the rule runs at the widest kernel, the rounding floor.
@@ -552,7 +515,7 @@ fn fast_sums(prep: &Prepared, grid: &FreqGrid, rel_tol: f64) -> Vec<Sums> {
         .map(|j| {
             let t = prep.t_days[j];
             let u = grid.df_cpd() * t;
-            let (s, c) = sin_cos_cycles(f_c * t);
+            let (s, c) = sin_cos_turns(f_c * t);
             let e = Complex64::new(c, s);
             // Fractional parts in [0, 1] (1 only by rounding; the plan clamps the cell).
             let frac = |v: f64| {
@@ -669,26 +632,6 @@ mod tests {
         assert!((ln_gamma(0.5) - std::f64::consts::PI.sqrt().ln()).abs() < 1e-14);
     }
 
-    #[test]
-    fn sin_cos_cycles_matches_libm() {
-        use rand::{RngExt, SeedableRng};
-        let mut rng = rand_pcg::Pcg64::seed_from_u64(5);
-        let mut worst = 0.0f64;
-        for k in 0..200_000 {
-            // Cycles up to 1e4 (f t of the benchmarks is <= 2400), plus exact quarter cycles.
-            let x = if k < 64 {
-                k as f64 * 0.125
-            } else {
-                (rng.random::<f64>() - 0.5) * 2e4
-            };
-            let (s, c) = sin_cos_cycles(x);
-            let (s0, c0) = (std::f64::consts::TAU * (x - x.round())).sin_cos();
-            worst = worst.max((s - s0).abs()).max((c - c0).abs());
-        }
-        // Both are ~1 ulp of values <= 1 from the same reduced argument: 3 ulp of 1 covers both.
-        assert!(worst <= 3.0 * f64::EPSILON, "{worst:e}");
-    }
-
     /// Every instruction set this CPU runs gives the scalar variant's bits, and the sums match
     /// one libm `sin_cos` per term: the recurrence over 37 frequencies adds a few eps per step to
     /// sums of 64 terms of magnitude <= 1/64, so 1e-14 absolute is ~50x the expected error. 37
@@ -702,10 +645,10 @@ mod tests {
         let t: Vec<f64> = (0..n).map(|_| rng.random::<f64>() * 30.0 - 15.0).collect();
         let w: Vec<f64> = (0..n).map(|_| rng.random::<f64>() / n as f64).collect();
         let wy: Vec<f64> = w.iter().map(|w| w * (rng.random::<f64>() - 0.5)).collect();
-        let (sd, cd): (Vec<f64>, Vec<f64>) = t.iter().map(|&t| sin_cos_cycles(df * t)).unzip();
+        let (sd, cd): (Vec<f64>, Vec<f64>) = t.iter().map(|&t| sin_cos_turns(df * t)).unzip();
         let run = |isa: simd::Isa| {
             let (mut s, mut c): (Vec<f64>, Vec<f64>) =
-                t.iter().map(|&t| sin_cos_cycles(f0 * t)).unzip();
+                t.iter().map(|&t| sin_cos_turns(f0 * t)).unzip();
             let mut out = vec![[0.0; 6]; 37];
             let block = Block {
                 c: &mut c,

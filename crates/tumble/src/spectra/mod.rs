@@ -15,18 +15,22 @@ mod clean;
 mod direct;
 mod fft;
 mod nufft;
+mod phasor;
 pub use clean::{CleanComponent, CleanOptions, CleanResult, StopReason, clean};
 /// Public because the error bounds of the integration tests are written in it.
 pub use direct::SEED_EVERY;
-pub use direct::{ComplexSpectrum, SumMethod, dirty_spectrum, spectral_window};
-pub use fft::{FftOptions, PowerSpectrum, Taper, fft_power_spectrum};
+pub use direct::{SumMethod, dirty_spectrum, spectral_window};
+pub use fft::{FftOptions, Taper, fft_power_spectrum};
+
+// --- the one result type ---
+mod spectrum;
+pub use spectrum::{Spectrum, SpectrumKind};
 
 // --- Lomb-Scargle and peaks ---
 mod lomb_scargle;
 mod peaks;
 pub use lomb_scargle::{
-    LombScargleOptions, LsMethod, LsNormalization, Periodogram, false_alarm_probability,
-    lomb_scargle,
+    LombScargleOptions, LsMethod, LsNormalization, false_alarm_probability, lomb_scargle,
 };
 /// Public because `tests/spectra_peaks.rs` checks the sidelobe rule against it.
 pub use peaks::SIDELOBE_MIN_REL_POWER;

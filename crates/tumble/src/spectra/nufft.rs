@@ -53,7 +53,7 @@ use num_complex::Complex64;
 use rayon::prelude::*;
 
 use super::FreqGrid;
-use super::direct::sin_cos_turns;
+use super::phasor::sin_cos_turns;
 use super::fft::{fft_plan, next_fast_len};
 use crate::simd;
 
