@@ -472,7 +472,10 @@ mod summary {
             .into_iter()
             .filter(|s| matches!(s.model, RotationModel::Tumbler(_)))
             .collect();
-        assert!(!expect.is_empty(), "the two-period candidates have readings");
+        assert!(
+            !expect.is_empty(),
+            "the two-period candidates have readings"
+        );
         assert_eq!(seeds_from_summary_json(&text, 3).unwrap(), expect);
     }
 }

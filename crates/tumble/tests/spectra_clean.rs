@@ -76,7 +76,11 @@ fn noiseless_sine_on_a_bin_is_recovered_exactly() {
     // window tails bias the line by ~|mean| |W(f)|, which the exactness bound must allow:
     // |mean| <= amp |W(f)| ~ amp/(f T) by the Dirichlet kernel, so the bias is <~ amp/(f T)^2.
     let tol = 1e-9_f64.max(amp / (f * s.span_days()).powi(2));
-    assert!((c.amplitude_mag - amp).abs() < tol, "{} vs {amp}", c.amplitude_mag);
+    assert!(
+        (c.amplitude_mag - amp).abs() < tol,
+        "{} vs {amp}",
+        c.amplitude_mag
+    );
     assert!(
         (c.phase_rad - phase).abs() < tol / amp,
         "{} vs {phase}",

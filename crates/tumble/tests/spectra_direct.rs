@@ -289,11 +289,7 @@ fn fft_amplitude_of_a_sine_on_a_bin() {
         .amplitude()
         .unwrap();
     // On a bin the rectangular window has no leakage: exact to rounding.
-    assert!(
-        (plain[123] - 0.25).abs() < 1e-12,
-        "{}",
-        plain[123]
-    );
+    assert!((plain[123] - 0.25).abs() < 1e-12, "{}", plain[123]);
     let hann = fft_power_spectrum(
         &s,
         &FftOptions {

@@ -21,8 +21,7 @@ use super::model::{self, Layout, min_combination_cpd, terms};
 use super::{Fit, FitData, FitError, fit};
 use crate::progress::Progress;
 use crate::spectra::{
-    FreqGrid, LombScargleOptions, LsMethod, Peak, PeakOptions, Spectrum, find_peaks,
-    lomb_scargle,
+    FreqGrid, LombScargleOptions, LsMethod, Peak, PeakOptions, Spectrum, find_peaks, lomb_scargle,
 };
 use crate::timeseries::TimeSeries;
 use crate::tolerances::{

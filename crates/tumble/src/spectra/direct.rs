@@ -17,8 +17,8 @@
 use num_complex::Complex64;
 use rayon::prelude::*;
 
-use super::{FreqGrid, SpectraError, Spectrum, SpectrumKind, check_grid, nufft};
 use super::phasor::sin_cos_turns;
+use super::{FreqGrid, SpectraError, Spectrum, SpectrumKind, check_grid, nufft};
 use crate::simd::{self, Isa};
 use crate::timeseries::TimeSeries;
 

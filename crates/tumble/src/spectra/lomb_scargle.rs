@@ -39,10 +39,10 @@
 use num_complex::Complex64;
 use rayon::prelude::*;
 
+use super::phasor::{round_fast, sin_cos_turns};
 use super::{
     FreqGrid, SEED_EVERY, SpectraError, Spectrum, SpectrumKind, SumMethod, check_grid, nufft,
 };
-use super::phasor::{round_fast, sin_cos_turns};
 use crate::simd;
 use crate::timeseries::TimeSeries;
 

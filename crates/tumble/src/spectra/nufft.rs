@@ -53,8 +53,8 @@ use num_complex::Complex64;
 use rayon::prelude::*;
 
 use super::FreqGrid;
-use super::phasor::sin_cos_turns;
 use super::fft::{fft_plan, next_fast_len};
+use super::phasor::sin_cos_turns;
 use crate::simd;
 
 /// Oversampling of the fine grid (its size over the number of modes), at least.

@@ -100,8 +100,7 @@ impl Spectrum<f64> {
 mod tests {
     use super::*;
     use crate::spectra::{
-        FftOptions, LombScargleOptions, SumMethod, dirty_spectrum, fft_power_spectrum,
-        lomb_scargle,
+        FftOptions, LombScargleOptions, SumMethod, dirty_spectrum, fft_power_spectrum, lomb_scargle,
     };
     use crate::timeseries::TimeSeries;
     use std::f64::consts::TAU;
