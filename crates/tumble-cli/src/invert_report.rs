@@ -15,6 +15,8 @@ use crate::csvio::{csv_text, write_atomic};
 use crate::html::escape;
 use crate::invert_cmd::InvertArgs;
 use crate::plot::{BLUE, GREY, Panel, RED, Series, plot_panels};
+use crate::simulate_cmd::{render_scenario, view_data};
+use crate::view_cmd::write_view;
 
 /// What the ephemeris scenario needs beside the solution.
 pub struct EphemerisScenario {
@@ -135,7 +137,18 @@ pub fn write_outputs(stage: &Path, o: &Outputs<'_>) -> Result<Vec<String>> {
         let toml = scenario_toml(s, law, o.eph)?;
         write_atomic(&stage.join(format!("solution_{k}.toml")), toml.as_bytes())?;
         write_model(stage, o, &plot_data, s)?;
+        // The solution's scenario as `tumble view` would show it: rendered from the file just
+        // written, with the times and ephemeris tables beside it.
+        let scenario = stage.join(format!("solution_{k}.toml"));
+        let (resolved, lc) = render_scenario(&scenario)?;
+        write_view(
+            stage,
+            &format!("_{k}"),
+            &view_data(&format!("solution {k}"), &resolved, &lc)?,
+        )?;
         names.push(format!("solution_{k}.toml"));
+        names.push(format!("view_{k}.html"));
+        names.push(format!("attitudes_{k}.csv"));
         names.push(format!("model_{k}.csv"));
         names.push(format!("fit_{k}.png"));
         names.push(format!("fit_{k}.svg"));
@@ -295,7 +308,7 @@ fn report_html(inv: &Inversion, report: &InversionReport, plotted: usize) -> Str
     let mut figs = String::new();
     for s in inv.solutions.iter().take(plotted) {
         figs.push_str(&format!(
-            "<h3>Solution {k}</h3><img src=\"fit_{k}.png\" alt=\"solution {k}\" width=\"900\">\n",
+            "<h3>Solution {k}</h3><p><a href=\"view_{k}.html\">See it tumble</a> (the interactive view)</p><img src=\"fit_{k}.png\" alt=\"solution {k}\" width=\"900\">\n",
             k = s.rank
         ));
     }

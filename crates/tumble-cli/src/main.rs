@@ -45,6 +45,7 @@ mod scenario;
 mod simulate_cmd;
 mod spectrum_cmd;
 mod spin;
+mod view_cmd;
 use analyze_cmd::{AnalyzeArgs, run_analyze};
 use identify_cmd::{IdentifyArgs, run_identify};
 use invert_cmd::{InvertArgs, run_invert};
@@ -54,6 +55,7 @@ use reproduce_cmd::{ReproduceArgs, run_reproduce};
 use simulate_cmd::{SimulateArgs, run_simulate};
 use spectrum_cmd::{SpectrumArgs, run_spectrum};
 use spin::{SpinArgs, run_spin, run_table1};
+use view_cmd::{ViewArgs, run_view};
 
 #[derive(Parser)]
 #[command(
@@ -82,6 +84,10 @@ enum Command {
     /// Render the lightcurve of a scenario (shape, spin, geometry, scattering law, times).
     #[command(allow_negative_numbers = true)]
     Simulate(SimulateArgs),
+    /// The interactive view of a scenario: the tumbling body with M, the spin vector, the
+    /// principal axes, the Sun and the observer, and the linked lightcurve (view.html, offline).
+    #[command(allow_negative_numbers = true)]
+    View(ViewArgs),
     /// Spectrum of a time series (fft, dirty, clean, lomb-scargle) with peaks and a plot.
     #[command(allow_negative_numbers = true)]
     Spectrum(SpectrumArgs),
@@ -121,6 +127,7 @@ fn main() -> ExitCode {
         Command::Spectrum(args) => run_spectrum(&args),
         Command::Analyze(args) => run_analyze(&args),
         Command::Simulate(args) => run_simulate(&args),
+        Command::View(args) => run_view(&args),
         Command::Recovery(args) => run_recovery(&args),
         Command::Invert(args) => run_invert(&args),
     };

@@ -15,6 +15,7 @@ use tumble::signatures::{Identification, IdentifiedPeak};
 use crate::csvio::{csv_text, ensure_dir, write_atomic, write_columns};
 use crate::html::escape;
 use crate::plot::{self, Panel, Series};
+use crate::view_cmd::write_view;
 
 fn ident_cells(p: &IdentifiedPeak) -> (String, String, String, String) {
     match &p.identification {
@@ -165,6 +166,7 @@ pub fn write_outputs(out: &Path, study: &Study) -> Result<()> {
             &["freq_cpd", "dirty_power", "clean_power"],
             &[&r.clean_freq_cpd, &r.dirty_power, &r.clean_power],
         )?;
+        write_view(&dir, "", &r.view)?;
     }
 
     // Figures.
@@ -456,6 +458,6 @@ fn report_html(out: &Path, study: &Study, t1md: &str, t2md: &str) -> Result<Stri
         )?;
     }
     h.push_str("</ul><p><b>Selection rule.</b> A triaxial ellipsoid is invariant under a half-turn about the axis whose psi circulates, and psi advances by exactly pi every half P_psi, so it can never show odd m in that convention: odd m_L in LAM (signature D) and odd m_S = m_L - n_L in SAM (A and F); see the signatures module for the proof. None of these appears in any spectrum here, and the paper's Table 2 has exactly these gaps.</p>");
-    h.push_str("<p>Data behind every figure: <code>cases/&lt;case&gt;/*.csv</code>; tables: <code>table1.csv</code>, <code>table2.csv</code> (ideal, simulated-dirty, simulated-clean), <code>table2_lambert.csv</code>.</p></body></html>");
+    h.push_str("<p>Data behind every figure: <code>cases/&lt;case&gt;/*.csv</code>; the tumbling body with its lightcurve, interactive: <code>cases/&lt;case&gt;/view.html</code> (its frames' attitudes in <code>attitudes.csv</code>); tables: <code>table1.csv</code>, <code>table2.csv</code> (ideal, simulated-dirty, simulated-clean), <code>table2_lambert.csv</code>.</p></body></html>");
     Ok(h)
 }

@@ -1,39 +1,39 @@
 //! `tumble simulate SCENARIO.toml --out DIR`: render a lightcurve.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, anyhow};
 use clap::Args;
-use tumble::rendering::{Scene, render};
-use tumble::scenario::Scenario;
+use tumble::rendering::{Lightcurve, Scene, render};
+use tumble::scenario::{Resolved, Scenario};
+use tumble::view::ViewData;
 
 use crate::csvio::{csv_text, write_atomic};
 use crate::output::{Staging, check_out};
 use crate::plot::{self, Panel, Series};
 use crate::progress_bar::Bar;
 use crate::scenario::DiskFiles;
+use crate::view_cmd::write_view;
 
 #[derive(Args)]
 pub struct SimulateArgs {
     /// Scenario file (TOML): [shape], [spin], [geometry], [scattering], [times], optional [render].
     pub scenario: PathBuf,
-    /// Output folder: lightcurve.csv, lightcurve.png/.svg, scenario.resolved.toml.
+    /// Output folder: lightcurve.csv, lightcurve.png/.svg, scenario.resolved.toml, and
+    /// view.html with attitudes.csv (the interactive view, as `tumble view` writes it).
     #[arg(long)]
     pub out: PathBuf,
 }
 
-pub fn run_simulate(args: &SimulateArgs) -> Result<()> {
-    check_out(&args.out)?;
-    let text = std::fs::read_to_string(&args.scenario)
-        .with_context(|| format!("cannot read {}", args.scenario.display()))?;
+/// Read, resolve and render a scenario file (the work of `simulate` and `view`); errors name the
+/// file.
+pub fn render_scenario(path: &Path) -> Result<(Resolved, Lightcurve)> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
     // Both messages start with the scenario's file (the parser's names the line).
-    let name = args.scenario.display();
+    let name = path.display();
     let scenario = Scenario::parse(&text).map_err(|e| anyhow!("{name}: {e}"))?;
-    let base = args
-        .scenario
-        .parent()
-        .map(PathBuf::from)
-        .unwrap_or_default();
+    let base = path.parent().map(PathBuf::from).unwrap_or_default();
     let resolved = scenario
         .resolve(&base, &DiskFiles)
         .map_err(|e| anyhow!("{name}: {e}"))?;
@@ -45,8 +45,35 @@ pub fn run_simulate(args: &SimulateArgs) -> Result<()> {
     };
     let bar = Bar::new("rendering");
     let lc = render(&scene, &resolved.times_days, resolved.path, &bar)
-        .with_context(|| format!("{}: rendering", args.scenario.display()))?;
+        .with_context(|| format!("{name}: rendering"))?;
     bar.finish();
+    Ok((resolved, lc))
+}
+
+/// The view of a rendered scenario (the page of `tumble view`).
+pub fn view_data(title: &str, resolved: &Resolved, lc: &Lightcurve) -> Result<ViewData> {
+    Ok(ViewData::new(
+        title,
+        &resolved.mesh,
+        &resolved.state,
+        &resolved.geometry,
+        &resolved.law,
+        lc,
+    )?)
+}
+
+/// A scenario's file name, the title of its plots and view.
+pub fn scenario_title(path: &Path) -> String {
+    path.file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default()
+}
+
+pub fn run_simulate(args: &SimulateArgs) -> Result<()> {
+    check_out(&args.out)?;
+    let (resolved, lc) = render_scenario(&args.scenario)?;
+    let file_name = scenario_title(&args.scenario);
+    let view = view_data(&file_name, &resolved, &lc)?;
     let stage = Staging::begin(&args.out)?;
     let rows = (0..lc.time_days.len()).map(|k| vec![lc.time_days[k], lc.flux[k], lc.mag[k]]);
     write_atomic(
@@ -101,14 +128,12 @@ pub fn run_simulate(args: &SimulateArgs) -> Result<()> {
     let title = format!(
         "{} {}: P_phi_L = {:.4} d, P_psi = {:.4} d, P_phi_S = {:.4} d",
         resolved.state.mode(),
-        args.scenario
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default(),
+        file_name,
         p.phi_l_days,
         p.psi_days,
         p.phi_s_days
     );
+    write_view(stage.dir(), "", &view)?;
     plot::plot_panels(
         &stage.join("lightcurve"),
         &[panel(title, lc.time_days.len()), panel(zoom_title, n_zoom)],

@@ -54,6 +54,8 @@ fn every_example_simulates_and_writes_its_lightcurve() {
             "lightcurve.png",
             "lightcurve.svg",
             "scenario.resolved.toml",
+            "view.html",
+            "attitudes.csv",
         ] {
             assert!(out.join(f).is_file(), "{name}: {f} not written");
         }
@@ -244,6 +246,10 @@ fn readme_examples_run_top_to_bottom() {
     let num = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or_else(|| panic!("{k}: {v}"));
     let s = best("inv");
     assert_eq!(s["mode"], "LAM", "{s}");
+    // Each plotted solution has its interactive view, and the README's `tumble view` wrote one.
+    for f in ["inv/view_1.html", "inv/attitudes_1.csv", "view/view.html"] {
+        assert!(work.path().join(f).is_file(), "{f} not written");
+    }
     // Periods within 0.1% (the fit's sigmas are far smaller), axis ratios within 0.01.
     assert!(
         (num(&s, "p_phi_l_hours") / (0.171 * 24.0) - 1.0).abs() < 1e-3,

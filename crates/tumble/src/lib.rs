@@ -44,3 +44,4 @@ pub mod spectra;
 pub mod timeseries;
 pub mod tolerances;
 pub mod vec3;
+pub mod view;

@@ -322,6 +322,11 @@ pub enum PaperError {
         case: &'static str,
         error: ObservingError,
     },
+    #[error("{case}: view: {error}")]
+    View {
+        case: &'static str,
+        error: crate::view::ViewError,
+    },
 }
 
 /// Check a study length, days.
@@ -394,6 +399,10 @@ pub struct CaseResult {
     pub clean_power: Vec<f64>,
     /// Identified peaks of the four spectra, in the order of [`DataKind`].
     pub identified: Vec<Identified>,
+    /// The interactive view of the ideal (Hapke) lightcurve (not serialised with the results:
+    /// it is the page's data, written as its own file).
+    #[serde(skip)]
+    pub view: crate::view::ViewData,
 }
 
 impl CaseResult {
@@ -607,6 +616,15 @@ fn run_case(k: usize, days: f64, seed: u64) -> Result<CaseResult, PaperError> {
             .map_err(|error| PaperError::Render { case: id, error })
     };
     let lc = lightcurve(&hapke)?;
+    let view = crate::view::ViewData::new(
+        &format!("{id} ({})", c.mode),
+        &mesh,
+        &state,
+        &geometry,
+        &hapke,
+        &lc,
+    )
+    .map_err(|error| PaperError::View { case: id, error })?;
     let lc_l = lightcurve(&lambert)?;
     let ideal = TimeSeries::new(times.clone(), lc.mag.clone(), None).map_err(ts)?;
     let ideal_l = TimeSeries::new(times.clone(), lc_l.mag.clone(), None).map_err(ts)?;
@@ -706,6 +724,7 @@ fn run_case(k: usize, days: f64, seed: u64) -> Result<CaseResult, PaperError> {
         dirty_power: cr.dirty_power,
         clean_power: cr.clean_power,
         identified,
+        view,
     })
 }
 
