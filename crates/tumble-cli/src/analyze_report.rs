@@ -12,6 +12,7 @@ use tumble::fitting::{Analysis, Fit, FitData};
 use crate::analyze_cmd::Loaded;
 use crate::csvio::{csv_text, write_atomic};
 use crate::html::escape;
+use crate::output::pretty_json;
 use crate::plot::{self, Panel, Series};
 
 fn per_hour(f_cpd: f64) -> f64 {
@@ -26,12 +27,6 @@ fn json_number(x: Option<f64>) -> String {
 /// A value read back from `summary.json`: NaN where the file has `null`.
 fn finite(x: f64) -> f64 {
     if x.is_finite() { x } else { f64::NAN }
-}
-
-/// Pretty JSON through a `serde_json::Value`, whose objects sort their keys: the order of the
-/// schema at every level, flattened readings included.
-fn pretty_json<T: serde::Serialize + ?Sized>(v: &T) -> Result<String> {
-    Ok(serde_json::to_string_pretty(&serde_json::to_value(v)?)?)
 }
 
 /// Every file of `analyze`: summary.json (whose text is returned), peaks.json, report.html and

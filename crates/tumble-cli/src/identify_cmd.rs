@@ -12,6 +12,8 @@ use tumble::signatures::{
 };
 use tumble::spectra::{Alias, AliasKind};
 
+use crate::output::pretty_json;
+
 #[derive(Args)]
 pub struct IdentifyArgs {
     /// Peaks: a JSON list of objects with `freq_cpd` and `power` (e.g. `peaks.json` of `tumble spectrum`).
@@ -118,9 +120,7 @@ pub fn run_identify(args: &IdentifyArgs) -> Result<()> {
     }
     let ids = identify_flagged(&peaks, &base, &IdentifyOptions::for_resolution(resolution))?;
     if args.json {
-        // Through a `Value`, whose maps sort their keys: the order `json!` always wrote.
-        let out = serde_json::to_value(peak_reports(&ids, mode))?;
-        outln!("{}", serde_json::to_string_pretty(&out)?);
+        outln!("{}", pretty_json(&peak_reports(&ids, mode))?);
         return Ok(());
     }
     outln!(

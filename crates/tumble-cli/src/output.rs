@@ -1,7 +1,7 @@
 //! The one output rule of every command that writes a folder: the folder is checked before any
 //! work ([`check_out`]); the files are written into a staging folder beside it ([`Staging`]) and
 //! moved in only when every one of them is written ([`Staging::commit`]). A run that fails leaves
-//! the output folder as it was: all its files or none.
+//! the output folder as it was: all its files or none. JSON is written by [`pretty_json`].
 
 use anyhow::{Context, Result, bail};
 use std::fs;
@@ -37,6 +37,13 @@ pub fn check_out(out: &Path) -> Result<()> {
         up = p.parent();
     }
     Ok(())
+}
+
+/// Pretty JSON through a `serde_json::Value`, whose objects sort their keys: the order of the
+/// library's report schemas at every level (they were first written as `json!` maps), library
+/// types nested in them and flattened fields included.
+pub fn pretty_json<T: serde::Serialize + ?Sized>(v: &T) -> Result<String> {
+    Ok(serde_json::to_string_pretty(&serde_json::to_value(v)?)?)
 }
 
 /// A staging folder beside the output folder (on the same file system, so the files move by
