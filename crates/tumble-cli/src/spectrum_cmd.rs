@@ -8,6 +8,7 @@ use std::path::PathBuf;
 
 use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
+use tumble::spectra::report::SpectrumMethod;
 use tumble::spectra::{
     CleanOptions, FftOptions, FreqGrid, LombScargleOptions, PeakOptions, SumMethod, Taper,
     annotate_false_alarm, clean, dirty_spectrum, exponential_false_alarm, fft_power_spectrum,
@@ -15,7 +16,7 @@ use tumble::spectra::{
 };
 use tumble::timeseries::TimeSeries;
 
-use crate::csvio::{CsvColumns, read_series, write_atomic};
+use crate::csvio::{CsvColumns, read_series};
 use crate::output::{Staging, check_out};
 use crate::progress_bar::Bar;
 
@@ -29,6 +30,17 @@ pub enum Method {
     Clean,
     /// Generalised (floating-mean, weighted) Lomb-Scargle periodogram.
     LombScargle,
+}
+
+impl From<Method> for SpectrumMethod {
+    fn from(m: Method) -> SpectrumMethod {
+        match m {
+            Method::Fft => SpectrumMethod::Fft,
+            Method::Dirty => SpectrumMethod::Dirty,
+            Method::Clean => SpectrumMethod::Clean,
+            Method::LombScargle => SpectrumMethod::LombScargle,
+        }
+    }
 }
 
 #[derive(Args)]
@@ -228,7 +240,6 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
 
     report::write_tables(&out, &grid, &power, amplitude.as_deref(), window.as_ref())?;
 
-    // peaks.json
     let peak_opts = PeakOptions {
         // Short series: the noise window must span several resolution elements.
         noise_window_cpd: args
@@ -271,11 +282,6 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
         // CLEAN's restored spectrum has no simple noise statistics.
         Method::Clean => {}
     }
-    write_atomic(
-        &out("peaks.json"),
-        serde_json::to_string_pretty(&report::peaks_json(&peaks))?.as_bytes(),
-    )?;
-
     report::write_plot(
         &out,
         report::PlotInput {
@@ -286,7 +292,7 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
             peaks: &peaks,
         },
     )?;
-    report::write_summary(&out, args, &read, &series, t0, &grid, peaks.len())?;
+    report::write_reports(&out, args, &read, t0, &grid, &peaks)?;
     stage.commit()?;
     report::print_summary(&series, &peaks, &args.out);
     Ok(())

@@ -1,41 +1,17 @@
-//! The files of `tumble spectrum` beyond the computation: CSV tables, `peaks.json`, the plot,
-//! `summary.json` and the terminal summary.
+//! The files of `tumble spectrum` beyond the computation: CSV tables, the plot, `peaks.json` and
+//! `summary.json` (the library's [`tumble::spectra::report`]) and the terminal summary.
 
 use std::path::{Path, PathBuf};
 
 use anyhow::Result;
-use serde_json::json;
+use tumble::spectra::report::{SpectrumSummary, peak_reports};
 use tumble::spectra::{CleanResult, FreqGrid, Peak};
 use tumble::timeseries::TimeSeries;
 
 use super::{Method, SpectrumArgs};
 use crate::csvio::{ReadSeries, csv_text, write_atomic};
+use crate::output::pretty_json;
 use crate::plot::{self, Panel, Series};
-
-/// `peaks.json`: one object per peak (keys in alphabetical order, as `json!` writes them).
-pub(super) fn peaks_json(peaks: &[Peak]) -> serde_json::Value {
-    json!(
-        peaks
-            .iter()
-            .map(|p| {
-                let mut v = json!({
-                    "freq_cpd": p.freq_cpd,
-                    "period_days": 1.0 / p.freq_cpd,
-                    "power": p.power,
-                    "snr": p.snr,
-                });
-                if let Some(fap) = p.false_alarm {
-                    v["false_alarm"] = json!(fap);
-                }
-                if let Some(a) = &p.alias_of {
-                    v["alias_of"] = json!(a.parent_freq_cpd);
-                    v["alias_kind"] = serde_json::to_value(a.kind).unwrap_or_default();
-                }
-                v
-            })
-            .collect::<Vec<_>>()
-    )
-}
 
 /// Notes on what reading the input changed.
 pub(super) fn print_read_notes(read: &ReadSeries, input: &Path) {
@@ -196,33 +172,28 @@ pub(super) fn write_plot(out: &dyn Fn(&str) -> PathBuf, p: PlotInput<'_>) -> Res
     plot::plot_panels(&out("spectrum"), &panels)
 }
 
-/// `summary.json`.
-pub(super) fn write_summary(
+/// `peaks.json` and `summary.json`, the library's reports of the peaks and the run.
+pub(super) fn write_reports(
     out: &dyn Fn(&str) -> PathBuf,
     args: &SpectrumArgs,
     read: &ReadSeries,
-    series: &TimeSeries,
     t0_days: f64,
     grid: &FreqGrid,
-    peaks: usize,
+    peaks: &[Peak],
 ) -> Result<()> {
-    let span = series.span_days();
-    let summary = json!({
-        "input": args.input.display().to_string(),
-        "method": format!("{:?}", args.method),
-        "points": series.len(),
-        "time_origin_days": t0_days,
-        "time_format": read.time_format.to_string(),
-        "time_column": read.time_col,
-        "span_days": span,
-        "resolution_cpd": 1.0 / span,
-        "grid": grid,
-        "peaks": peaks,
-    });
     write_atomic(
-        &out("summary.json"),
-        serde_json::to_string_pretty(&summary)?.as_bytes(),
+        &out("peaks.json"),
+        pretty_json(&peak_reports(peaks))?.as_bytes(),
     )?;
+    let summary = SpectrumSummary::new(
+        &args.input.display().to_string(),
+        read,
+        t0_days,
+        args.method.into(),
+        grid,
+        peaks,
+    );
+    write_atomic(&out("summary.json"), pretty_json(&summary)?.as_bytes())?;
     Ok(())
 }
 

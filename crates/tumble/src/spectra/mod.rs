@@ -1,6 +1,7 @@
 //! Spectra of time series: FFT power spectra of evenly sampled data, the dirty spectrum and the
 //! spectral window of arbitrary sampling, CLEAN (Roberts, Lehar & Dreher 1987), the generalized
-//! Lomb-Scargle periodogram, fast paths beside the direct sums, and peaks.
+//! Lomb-Scargle periodogram, fast paths beside the direct sums, peaks, and the reports of a
+//! spectrum's peaks and run ([`report`]).
 //!
 //! Frequencies are in cycles/day (`freq_cpd`), times in days.
 
@@ -34,3 +35,6 @@ pub use peaks::{
     Alias, AliasKind, Peak, PeakOptions, annotate_false_alarm, exponential_false_alarm, find_peaks,
     find_peaks_with_noise, window_sidelobes,
 };
+
+// --- what front ends write ---
+pub mod report;
