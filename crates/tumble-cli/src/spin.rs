@@ -1,10 +1,13 @@
-//! `tumble spin` and `tumble table1`: spin states from flags.
+//! `tumble spin` and `tumble table1`: spin states from flags, printed as a table or as the
+//! library's reports ([`tumble::dynamics::report`]).
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use serde::Serialize;
-use serde_json::Value;
+use tumble::dynamics::report::{PrincipalAxisRotation, SpinReport};
 use tumble::dynamics::{Body, Mode, PeriodSolutions, SpinState, solve_periods_l, solve_periods_s};
+use tumble::paper::Table1Report;
+
+use crate::output::pretty_json;
 
 #[derive(Args)]
 pub struct SpinArgs {
@@ -159,152 +162,24 @@ fn state_from(args: &SpinArgs, body: &Body) -> Result<(SpinState, Option<PeriodS
     Ok((state, None))
 }
 
-/// Principal moments per unit mass, km^2.
-#[derive(Serialize)]
-struct Inertia {
-    i: f64,
-    l: f64,
-    s: f64,
-}
-
-/// Component periods in both conventions, days.
-#[derive(Serialize)]
-struct PeriodsJson {
-    phi_l: f64,
-    phi_s: f64,
-    psi_l: f64,
-    psi_s: f64,
-    theta_l: f64,
-    theta_s: f64,
-}
-
-#[derive(Serialize)]
-struct PrincipalAxisJson {
-    axis: &'static str,
-    period_days: f64,
-}
-
-/// The other mode with the same periods, or why there is none.
-#[derive(Serialize)]
-#[serde(untagged)]
-enum OtherMode {
-    State(Box<StateJson>),
-    Error { error: String },
-}
-
-/// A state as JSON. The fields are in alphabetical order (the order of the `json!` maps this
-/// replaced, whose output must not change); the last four are only in some outputs.
-#[derive(Serialize)]
-struct StateJson {
-    /// A map, so its keys come out sorted as before.
-    bounds_at_this_momentum: Value,
-    branch_sign: f64,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    cases: Option<String>,
-    energy: f64,
-    inertia: Inertia,
-    k2: f64,
-    k2_complement: f64,
-    m2e: f64,
-    mode: String,
-    momentum: f64,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    other_mode: Option<OtherMode>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    other_mode_admissible: Option<bool>,
-    periods_days: PeriodsJson,
-    /// `Some(None)` is written as null.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    principal_axis: Option<Option<PrincipalAxisJson>>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    semi_axes_km: Option<[f64; 3]>,
-    taudot_per_day: f64,
-    time_offset_days: f64,
-    x: f64,
-}
-
-fn state_json(state: &SpinState) -> Result<StateJson> {
-    let [l, i, s] = state.body().moments_km2();
-    let p = state.periods();
-    Ok(StateJson {
-        bounds_at_this_momentum: serde_json::to_value(state.bounds())?,
-        branch_sign: state.branch_sign(),
-        cases: None,
-        energy: state.energy_km2_per_day2(),
-        inertia: Inertia { i, l, s },
-        k2: state.k2(),
-        k2_complement: state.k2_complement(),
-        m2e: state.m2e_km2(),
-        mode: state.mode().to_string(),
-        momentum: state.momentum_km2_per_day(),
-        other_mode: None,
-        other_mode_admissible: None,
-        periods_days: PeriodsJson {
-            phi_l: p.phi_l_days,
-            phi_s: p.phi_s_days,
-            psi_l: p.psi_days,
-            psi_s: p.psi_days,
-            theta_l: p.theta_l_days,
-            theta_s: p.theta_s_days,
-        },
-        principal_axis: None,
-        semi_axes_km: None,
-        taudot_per_day: state.taudot_per_day(),
-        time_offset_days: state.time_offset_days(),
-        x: state.x(),
-    })
-}
-
-/// Below this x (the amplitude of the nutation, 0 at the principal axis) a state is reported as
-/// principal-axis rotation: x is computed from M^2/2E and the moments with a few ulps of error.
-const PRINCIPAL_AXIS_X_MAX: f64 = 1e-12;
-
-/// For a principal-axis state (x = 0): the axis (long or short) and the rotation period
-/// `2 pi I / M`, days.
-fn principal_axis(state: &SpinState) -> Option<(&'static str, f64)> {
-    if state.x() > PRINCIPAL_AXIS_X_MAX {
-        return None;
-    }
-    let [l, _, s] = state.body().moments_km2();
-    let (axis, inertia) = match state.mode() {
-        tumble::dynamics::Mode::Lam => ("long", l),
-        tumble::dynamics::Mode::Sam => ("short", s),
-    };
-    Some((
-        axis,
-        std::f64::consts::TAU * inertia / state.momentum_km2_per_day(),
-    ))
-}
-
 pub fn run_spin(args: &SpinArgs) -> Result<()> {
     let body = body_from(args)?;
     let (state, sols) = state_from(args, &body)?;
-    let pa = principal_axis(&state);
     // Whatever form the state came in, say whether its periods are also met in the other mode.
     let sols = sols.unwrap_or_else(|| {
         let p = state.periods();
         solve_periods_l(&body, p.phi_l_days, p.psi_days)
     });
-    let other = Some(sols.get(state.mode().other()));
+    let other = sols.get(state.mode().other());
     if args.json {
-        let mut v = state_json(&state)?;
-        v.principal_axis =
-            Some(pa.map(|(axis, period_days)| PrincipalAxisJson { axis, period_days }));
-        if let (Some(other), None) = (other, pa) {
-            v.other_mode_admissible = Some(other.is_ok());
-            if args.both {
-                v.other_mode = Some(match other {
-                    Ok(o) => OtherMode::State(Box::new(state_json(o)?)),
-                    Err(e) => OtherMode::Error {
-                        error: e.to_string(),
-                    },
-                });
-            }
-        }
-        outln!("{}", serde_json::to_string_pretty(&v)?);
+        outln!(
+            "{}",
+            pretty_json(&SpinReport::new(&state, other, args.both))?
+        );
         return Ok(());
     }
-    if let Some((axis, period_days)) = pa {
+    let pa = PrincipalAxisRotation::of(&state);
+    if let Some(PrincipalAxisRotation { axis, period_days }) = pa {
         outln!(
             "principal-axis rotation about the {axis} axis (x = 0), period {period_days:.12} d: \
              not tumbling. The component periods below are the limit of the {} states next to \
@@ -313,7 +188,7 @@ pub fn run_spin(args: &SpinArgs) -> Result<()> {
         );
     }
     print_state(&state);
-    if let (Some(other), None) = (other, pa) {
+    if pa.is_none() {
         match (other, args.both) {
             (Ok(o), true) => {
                 outln!();
@@ -383,19 +258,14 @@ pub fn run_table1(json_out: bool) -> Result<()> {
         let body = Body::from_semi_axes_km(t.semi_axes_km)?;
         let state = SpinState::from_periods_l(&body, t.mode, t.p_phi_l_days, t.p_psi_days)
             .with_context(|| format!("{}: solving the state", t.cases))?;
-        rows.push((t.cases, t.semi_axes_km, state));
+        rows.push((t, state));
     }
     if json_out {
-        let list = rows
+        let list: Vec<Table1Report> = rows
             .iter()
-            .map(|(cases, axes, st)| {
-                let mut v = state_json(st)?;
-                v.cases = Some(cases.clone());
-                v.semi_axes_km = Some(*axes);
-                Ok(v)
-            })
-            .collect::<Result<Vec<_>>>()?;
-        outln!("{}", serde_json::to_string_pretty(&list)?);
+            .map(|(row, st)| Table1Report::new(row, st))
+            .collect();
+        outln!("{}", pretty_json(&list)?);
         return Ok(());
     }
     outln!(
@@ -412,11 +282,12 @@ pub fn run_table1(json_out: bool) -> Result<()> {
         "P_th_S",
         "k^2"
     );
-    for (cases, axes, st) in &rows {
+    for (row, st) in &rows {
         let p = st.periods();
+        let axes = row.semi_axes_km;
         outln!(
             "{:<16} {:<12} {:>10.6} {:>10.6} {:>10.6} {:>10.6} {:>10.6} {:>14.10}",
-            cases,
+            row.cases,
             format!("{}x{}x{}", axes[0], axes[1], axes[2]),
             p.phi_l_days,
             p.psi_days,

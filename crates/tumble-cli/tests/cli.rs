@@ -42,9 +42,9 @@ fn spin_json_from_l_periods() {
     ]);
     assert_eq!(v["mode"], "LAM");
     // Inertia per unit mass from semi-axes: (b^2 + c^2)/5 etc.
-    assert!((v["inertia"]["l"].as_f64().unwrap() - 6.8).abs() < 1e-12);
-    assert!((v["inertia"]["i"].as_f64().unwrap() - 9.0).abs() < 1e-12);
-    assert!((v["inertia"]["s"].as_f64().unwrap() - 12.2).abs() < 1e-12);
+    assert!((v["inertia_km2"]["l"].as_f64().unwrap() - 6.8).abs() < 1e-12);
+    assert!((v["inertia_km2"]["i"].as_f64().unwrap() - 9.0).abs() < 1e-12);
+    assert!((v["inertia_km2"]["s"].as_f64().unwrap() - 12.2).abs() < 1e-12);
     let p = &v["periods_days"];
     for key in ["psi_l", "psi_s", "theta_l", "theta_s", "phi_l", "phi_s"] {
         assert!(p[key].as_f64().unwrap() > 0.0, "{key}");
@@ -52,12 +52,12 @@ fn spin_json_from_l_periods() {
     assert!((p["phi_l"].as_f64().unwrap() - 0.171).abs() < 1e-12);
     assert!((p["psi_l"].as_f64().unwrap() - 0.493).abs() < 1e-12);
     assert_eq!(p["psi_l"], p["psi_s"]);
-    // M^2/2E = m2e, from the printed E and M.
+    // M^2/2E = m2e_km2, from the printed E and M.
     let (e, m) = (
-        v["energy"].as_f64().unwrap(),
-        v["momentum"].as_f64().unwrap(),
+        v["energy_km2_per_day2"].as_f64().unwrap(),
+        v["momentum_km2_per_day"].as_f64().unwrap(),
     );
-    assert!((m * m / (2.0 * e) - v["m2e"].as_f64().unwrap()).abs() < 1e-9);
+    assert!((m * m / (2.0 * e) - v["m2e_km2"].as_f64().unwrap()).abs() < 1e-9);
     assert!(v["k2"].as_f64().unwrap() > 0.0 && v["k2"].as_f64().unwrap() < 1.0);
     assert_eq!(v["other_mode_admissible"], true);
 }
@@ -160,12 +160,59 @@ fn table_output_has_units() {
     );
 }
 
+/// The top-level keys of `spin --json` as written: units in the names of dimensional values, in
+/// sorted order (the schema's order since its first, map-built output).
+#[test]
+fn spin_json_keys_carry_units_and_are_sorted() {
+    let out = tumble()
+        .args([
+            "spin",
+            "--semi-axes-km",
+            "6,5,3",
+            "--omega-rad-per-day",
+            "30,-12,5",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let keys: Vec<&str> = text
+        .lines()
+        .filter_map(|l| l.strip_prefix("  \""))
+        .filter_map(|l| l.split('"').next())
+        .collect();
+    assert_eq!(
+        keys,
+        [
+            "bounds_at_this_momentum",
+            "branch_sign",
+            "energy_km2_per_day2",
+            "inertia_km2",
+            "k2",
+            "k2_complement",
+            "m2e_km2",
+            "mode",
+            "momentum_km2_per_day",
+            "other_mode_admissible",
+            "periods_days",
+            "principal_axis",
+            "taudot_per_day",
+            "time_offset_days",
+            "x"
+        ]
+    );
+}
+
 #[test]
 fn table1_runs() {
     let out = tumble().args(["table1", "--json"]).output().unwrap();
     assert!(out.status.success());
     let v: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v.as_array().unwrap().len(), 4);
+    assert_eq!(v[0]["cases"], "LAM cases 1, 2");
+    assert_eq!(v[0]["semi_axes_km"], serde_json::json!([6.0, 5.0, 3.0]));
+    assert!(v[0]["m2e_km2"].as_f64().unwrap() > 0.0, "{}", v[0]);
 }
 
 #[test]

@@ -28,6 +28,7 @@
 
 use serde::Serialize;
 
+use crate::dynamics::report::StateReport;
 use crate::dynamics::{Body, DynamicsError, Mode, Periods, SpinState};
 use crate::geometry::{Geometry, GeometryError};
 use crate::observing::{ObservingError, ObservingRun};
@@ -190,6 +191,28 @@ pub fn table1_states() -> Vec<Table1State> {
             s
         })
         .collect()
+}
+
+/// A state of Table 1 as `tumble table1 --json` writes it: the state solved from the row's
+/// periods ([`StateReport`], flattened in) with the row's cases and semi-axes.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Table1Report {
+    /// e.g. `"LAM cases 1, 2"`.
+    pub cases: String,
+    pub semi_axes_km: [f64; 3],
+    #[serde(flatten)]
+    pub state: StateReport,
+}
+
+impl Table1Report {
+    /// The report of `row` in its solved state.
+    pub fn new(row: &Table1State, state: &SpinState) -> Table1Report {
+        Table1Report {
+            cases: row.cases.clone(),
+            semi_axes_km: row.semi_axes_km,
+            state: StateReport::new(state),
+        }
+    }
 }
 
 /// A row of the paper's Table 2: a signature and the cases where the paper lists it.
@@ -760,6 +783,25 @@ mod tests {
         );
         assert_eq!(s[3].semi_axes_km, [6.0, 3.5, 3.0]);
         assert_eq!((s[3].p_phi_l_days, s[3].p_psi_days), (0.171, 0.613));
+    }
+
+    /// The row's labels sit beside the state's own keys (flattened), which carry its values.
+    #[test]
+    fn a_table1_report_labels_the_state_report() {
+        let row = &table1_states()[2];
+        let body = Body::from_semi_axes_km(row.semi_axes_km).unwrap();
+        let st =
+            SpinState::from_periods_l(&body, row.mode, row.p_phi_l_days, row.p_psi_days).unwrap();
+        let v = serde_json::to_value(Table1Report::new(row, &st)).unwrap();
+        assert_eq!(v["cases"], "SAM cases 1, 2");
+        assert_eq!(v["semi_axes_km"], serde_json::json!(row.semi_axes_km));
+        assert_eq!(v["mode"], "SAM");
+        assert_eq!(v["m2e_km2"].as_f64(), Some(st.m2e_km2()));
+        assert_eq!(
+            v["periods_days"]["psi_s"].as_f64(),
+            Some(st.periods().psi_days)
+        );
+        assert!(v.get("principal_axis").is_none(), "{v}");
     }
 
     /// The selection rule (odd m forbidden for an ellipsoid in the circulating convention) is the

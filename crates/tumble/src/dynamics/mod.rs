@@ -16,6 +16,8 @@
 //! `t` (no step-by-step quadrature). Its time average gives the component period
 //! `P_phi = 2 pi / <phidot>`, `<phidot> = (M/Ia)(1 + c Pi(-n|m)/K(m))`.
 //!
+//! [`report`] is a state as front ends write it (`tumble spin --json`).
+//!
 //! ```
 //! use tumble::dynamics::{Body, Convention, Mode, SpinState};
 //! let body = Body::from_semi_axes_km([6.0, 5.0, 3.0]).unwrap();
@@ -32,6 +34,7 @@ mod body;
 mod bounds;
 mod error;
 mod inverse;
+pub mod report;
 mod state;
 
 pub use body::Body;
