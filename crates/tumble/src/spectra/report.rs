@@ -155,7 +155,7 @@ mod tests {
         let grid = FreqGrid::from_range(0.01, 10.0, 0.01).unwrap();
         let opts = LombScargleOptions::default();
         let p = lomb_scargle(&series, &grid, &opts).unwrap();
-        let mut peaks = find_peaks(&grid, &p.power, None, &PeakOptions::for_span(10.0)).unwrap();
+        let mut peaks = find_peaks(&grid, p.power(), None, &PeakOptions::for_span(10.0)).unwrap();
         annotate_false_alarm(&mut peaks, &series, &grid, &opts);
         let reports = peak_reports(&peaks);
         assert_eq!(reports.len(), peaks.len());
