@@ -69,7 +69,7 @@ pub struct AnalyzeArgs {
     #[arg(long)]
     pub fmin_per_hour: Option<f64>,
     /// Number of periodogram peaks that seed the search.
-    #[arg(long, default_value_t = 6)]
+    #[arg(long, default_value_t = tumble::batch::FULL_SEED_PEAKS)]
     pub seed_peaks: usize,
     /// Further base frequencies to try, cycles/hour (comma-separated).
     #[arg(long, value_delimiter = ',')]

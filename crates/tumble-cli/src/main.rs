@@ -27,6 +27,7 @@ fn print_line(args: std::fmt::Arguments<'_>) {
 }
 
 mod analyze_cmd;
+mod analyze_many_cmd;
 mod analyze_report;
 mod csvio;
 mod html;
@@ -35,6 +36,7 @@ mod invert_cmd;
 mod invert_report;
 mod observe_cmd;
 mod output;
+mod parquet_io;
 mod plot;
 mod progress_bar;
 mod recovery_cmd;
@@ -47,6 +49,7 @@ mod spectrum_cmd;
 mod spin;
 mod view_cmd;
 use analyze_cmd::{AnalyzeArgs, run_analyze};
+use analyze_many_cmd::{AnalyzeManyArgs, SurveyArgs, run_analyze_many, run_survey};
 use identify_cmd::{IdentifyArgs, run_identify};
 use invert_cmd::{InvertArgs, run_invert};
 use observe_cmd::{ObserveArgs, run_observe};
@@ -95,6 +98,15 @@ enum Command {
     /// physical readings of the two base frequencies; report.html, plots, summary.json.
     #[command(allow_negative_numbers = true)]
     Analyze(AnalyzeArgs),
+    /// Analyze every object of a Parquet table (list columns t, mag, optional err and block), one
+    /// row of results each (verdict, f1, f2 and their errors, Delta BIC, the best reading),
+    /// streamed by row group into a Parquet file.
+    #[command(allow_negative_numbers = true)]
+    AnalyzeMany(AnalyzeManyArgs),
+    /// Write a synthetic survey (random tumblers and principal-axis controls, seeded) as Parquet,
+    /// in the layout `analyze-many` reads, with each object's truth.
+    #[command(allow_negative_numbers = true)]
+    Survey(SurveyArgs),
     /// Physical-model inversion: fit a tumbling (or principal-axis) ellipsoid to the photometry,
     /// fixed geometry or an ephemeris, seeded by the blind analysis (solutions.json, scenarios,
     /// plots, report.html).
@@ -126,6 +138,8 @@ fn main() -> ExitCode {
         Command::Observe(args) => run_observe(&args),
         Command::Spectrum(args) => run_spectrum(&args),
         Command::Analyze(args) => run_analyze(&args),
+        Command::AnalyzeMany(args) => run_analyze_many(&args),
+        Command::Survey(args) => run_survey(&args),
         Command::Simulate(args) => run_simulate(&args),
         Command::View(args) => run_view(&args),
         Command::Recovery(args) => run_recovery(&args),

@@ -19,6 +19,7 @@
 
 pub mod alcdef;
 pub mod analysis;
+pub mod batch;
 pub mod benchmark;
 pub mod content;
 pub mod dynamics;
