@@ -4,8 +4,8 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, anyhow};
 use clap::Args;
-use tumble::rendering::{Lightcurve, Scene, render};
-use tumble::scenario::{Resolved, Scenario};
+use tumble::rendering::Lightcurve;
+use tumble::scenario::{RenderScenarioError, Resolved, Scenario};
 use tumble::view::ViewData;
 
 use crate::csvio::{csv_text, write_atomic};
@@ -25,8 +25,8 @@ pub struct SimulateArgs {
     pub out: PathBuf,
 }
 
-/// Read, resolve and render a scenario file (the work of `simulate` and `view`); errors name the
-/// file.
+/// Read, resolve and render a scenario file (the work of `simulate` and `view`, done by the
+/// library's [`tumble::scenario::render_scenario`]); errors name the file.
 pub fn render_scenario(path: &Path) -> Result<(Resolved, Lightcurve)> {
     let text =
         std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
@@ -34,20 +34,17 @@ pub fn render_scenario(path: &Path) -> Result<(Resolved, Lightcurve)> {
     let name = path.display();
     let scenario = Scenario::parse(&text).map_err(|e| anyhow!("{name}: {e}"))?;
     let base = path.parent().map(PathBuf::from).unwrap_or_default();
-    let resolved = scenario
-        .resolve(&base, &DiskFiles)
-        .map_err(|e| anyhow!("{name}: {e}"))?;
-    let scene = Scene {
-        mesh: &resolved.mesh,
-        state: &resolved.state,
-        geometry: &resolved.geometry,
-        law: &resolved.law,
-    };
     let bar = Bar::new("rendering");
-    let lc = render(&scene, &resolved.times_days, resolved.path, &bar)
-        .with_context(|| format!("{name}: rendering"))?;
+    let rendered = tumble::scenario::render_scenario(scenario, &base, &DiskFiles, &bar);
     bar.finish();
-    Ok((resolved, lc))
+    match rendered {
+        Ok(out) => Ok(out),
+        Err(RenderScenarioError::Scenario(e)) => Err(anyhow!("{name}: {e}")),
+        // The renderer's message as the cause of "FILE: rendering", as before the move.
+        Err(RenderScenarioError::Render(e)) => {
+            Err(anyhow::Error::new(e).context(format!("{name}: rendering")))
+        }
+    }
 }
 
 /// The view of a rendered scenario (the page of `tumble view`).

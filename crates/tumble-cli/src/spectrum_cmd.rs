@@ -9,12 +9,7 @@ use std::path::PathBuf;
 use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
 use tumble::spectra::report::SpectrumMethod;
-use tumble::spectra::{
-    CleanOptions, FftOptions, FreqGrid, LombScargleOptions, PeakOptions, SumMethod, Taper,
-    annotate_false_alarm, clean, dirty_spectrum, exponential_false_alarm, fft_power_spectrum,
-    find_peaks_with_noise, lomb_scargle, spectral_window,
-};
-use tumble::timeseries::TimeSeries;
+use tumble::spectra::{SpectrumRequest, Taper};
 
 use crate::csvio::{CsvColumns, read_series};
 use crate::output::{Staging, check_out};
@@ -102,43 +97,35 @@ pub enum TaperArg {
     Hann,
 }
 
-fn sum_method(args: &SpectrumArgs) -> Result<SumMethod> {
-    match args.fast_rel_tol {
-        None => Ok(SumMethod::Direct),
-        Some(t) if t.is_finite() && t > 0.0 && t < 1.0 => Ok(SumMethod::Fast { rel_tol: t }),
-        Some(t) => bail!("--fast-rel-tol must be in (0, 1), got {t}"),
+impl SpectrumArgs {
+    /// The library's request for these flags.
+    fn request(&self) -> SpectrumRequest {
+        SpectrumRequest {
+            method: self.method.into(),
+            fmax_cpd: self.fmax_cpd,
+            fmin_cpd: self.fmin_cpd,
+            oversampling: self.oversampling,
+            fast_rel_tol: self.fast_rel_tol,
+            gain: self.gain,
+            max_iterations: self.max_iterations,
+            noise_threshold_mag: self.noise_threshold_mag,
+            zero_pad: self.zero_pad,
+            taper: match self.taper {
+                TaperArg::None => Taper::None,
+                TaperArg::Hann => Taper::Hann,
+            },
+            min_snr: self.min_snr,
+            noise_window_cpd: self.noise_window_cpd,
+            max_peaks: self.max_peaks,
+        }
     }
 }
-
-/// The spectra only use time differences: shift to the first time so that JD inputs keep their
-/// phase accuracy (f t with t ~ 2.4e6 d would cost 9 digits).
-fn relative_times(series: &TimeSeries) -> Result<(TimeSeries, f64)> {
-    let t0 = series.t_days()[0];
-    let t: Vec<f64> = series.t_days().iter().map(|t| t - t0).collect();
-    let s = TimeSeries::new(
-        t,
-        series.mag().to_vec(),
-        series.mag_err().map(<[f64]>::to_vec),
-    )?;
-    Ok((s, t0))
-}
-
-/// Grid, power, amplitude (where it applies), the window's grid and power (dirty, clean), and a
-/// second panel above the main one (the dirty spectrum for CLEAN).
-type Computed = (
-    FreqGrid,
-    Vec<f64>,
-    Option<Vec<f64>>,
-    Option<(FreqGrid, Vec<f64>)>,
-    Option<(String, Vec<f64>)>,
-);
 
 pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
     check_out(&args.out)?;
     let read = read_series(&args.input, &args.columns)?;
     report::print_read_notes(&read, &args.input);
-    let (series, t0) = relative_times(&read.series)?;
-    series.require("a spectrum", 3)?;
+    // The flags' own messages; the library checks the same again (naming its fields).
     let (fmin, fmax, over) = (args.fmin_cpd, args.fmax_cpd, args.oversampling);
     if !(fmax.is_finite() && fmax > 0.0) {
         bail!("--fmax-cpd must be positive, got {fmax}");
@@ -149,151 +136,49 @@ pub fn run_spectrum(args: &SpectrumArgs) -> Result<()> {
     if !(fmin.is_finite() && fmin < fmax) {
         bail!("--fmin-cpd must be finite and below --fmax-cpd, got {fmin}");
     }
-    let method = sum_method(args)?;
-    let span = series.span_days();
-    let resolution = 1.0 / span;
+    if let Some(t) = args.fast_rel_tol
+        && !(t.is_finite() && t > 0.0 && t < 1.0)
+    {
+        bail!("--fast-rel-tol must be in (0, 1), got {t}");
+    }
+    let bar = Bar::new("CLEAN");
+    let run = tumble::spectra::run_spectrum(&read.series, &args.request(), &bar)?;
+    bar.finish();
     let stage = Staging::begin(&args.out)?;
     let out = |name: &str| stage.join(name);
-    let ls_opts = LombScargleOptions {
-        method,
-        ..LombScargleOptions::default()
-    };
-    // CLEAN's peaks are measured against the clean spectrum's noise floor (see
-    // `CleanResult::noise_floor`); the other spectra against themselves.
-    let mut noise_floor: Option<Vec<f64>> = None;
-    let (grid, power, amplitude, window, extra_panel): Computed = match args.method {
-        Method::Fft => {
-            let opts = FftOptions {
-                zero_pad_factor: args.zero_pad,
-                taper: match args.taper {
-                    TaperArg::None => Taper::None,
-                    TaperArg::Hann => Taper::Hann,
-                },
-                ..FftOptions::default()
-            };
-            let ps = fft_power_spectrum(&series, &opts)?;
-            // Keep the requested range.
-            let keep = (0..ps.grid.n())
-                .filter(|&k| ps.grid.freq_cpd(k) <= args.fmax_cpd)
-                .count()
-                .max(1);
-            let grid = FreqGrid::new(ps.grid.f0_cpd(), ps.grid.df_cpd(), keep)?;
-            (
-                grid,
-                ps.power()[..keep].to_vec(),
-                ps.amplitude().map(|a| a[..keep].to_vec()),
-                None,
-                None,
-            )
-        }
-        Method::Dirty => {
-            let grid = FreqGrid::from_range(
-                args.fmin_cpd.max(0.0),
-                args.fmax_cpd,
-                resolution / args.oversampling,
-            )?;
-            let d = dirty_spectrum(&series, &grid, method)?;
-            let wgrid = FreqGrid::new(
-                0.0,
-                grid.df_cpd(),
-                ((args.fmax_cpd / grid.df_cpd()).floor() as usize) + 1,
-            )?;
-            let w = spectral_window(&series, &wgrid, method)?;
-            let p = d.power();
-            let amp = p.iter().map(|v| 2.0 * v.sqrt()).collect();
-            (grid, p, Some(amp), Some((wgrid, w.power())), None)
-        }
-        Method::Clean => {
-            let bar = Bar::new("CLEAN");
-            let opts = CleanOptions {
-                fmax_cpd: args.fmax_cpd,
-                oversampling: args.oversampling,
-                gain: args.gain,
-                max_iterations: args.max_iterations,
-                noise_threshold: args.noise_threshold_mag,
-                method,
-                ..CleanOptions::default()
-            };
-            let r = clean(&series, &opts, &bar)?;
-            bar.finish();
-            report::write_clean_files(&out, &r)?;
-            let amp = r.clean_power.iter().map(|v| 2.0 * v.sqrt()).collect();
-            noise_floor = Some(r.noise_floor());
-            (
-                r.grid,
-                r.clean_power.clone(),
-                Some(amp),
-                Some((r.window.grid, r.window.power())),
-                Some(("dirty".into(), r.dirty_power)),
-            )
-        }
-        Method::LombScargle => {
-            let grid = FreqGrid::from_range(
-                args.fmin_cpd.max(resolution / args.oversampling),
-                args.fmax_cpd,
-                resolution / args.oversampling,
-            )?;
-            let p = lomb_scargle(&series, &grid, &ls_opts)?;
-            (grid, p.values, None, None, None)
-        }
-    };
-
-    report::write_tables(&out, &grid, &power, amplitude.as_deref(), window.as_ref())?;
-
-    let peak_opts = PeakOptions {
-        // Short series: the noise window must span several resolution elements.
-        noise_window_cpd: args
-            .noise_window_cpd
-            .unwrap_or(2.0f64.max(8.0 * resolution)),
-        min_snr: args.min_snr,
-        max_peaks: args.max_peaks,
-        ..PeakOptions::for_span(span)
-    };
-    // The FFT's window (for flagging its sidelobes) is that of the even sampling; with a taper the
-    // sidelobes are suppressed and none is needed.
-    let fft_window = if args.method == Method::Fft && args.taper == TaperArg::None {
-        let wgrid = FreqGrid::new(0.0, grid.df_cpd(), grid.n())?;
-        Some((
-            wgrid,
-            spectral_window(&series, &wgrid, SumMethod::Fast { rel_tol: 1e-9 })?.power(),
-        ))
-    } else {
-        None
-    };
-    let wref = window
-        .as_ref()
-        .or(fft_window.as_ref())
-        .map(|(g, p)| (g, p.as_slice()));
-    let mut peaks = find_peaks_with_noise(
-        &grid,
-        &power,
-        noise_floor.as_deref().unwrap_or(&power),
-        wref,
-        &peak_opts,
-    )?;
-    match args.method {
-        Method::LombScargle => annotate_false_alarm(&mut peaks, &series, &grid, &ls_opts),
-        Method::Fft | Method::Dirty => {
-            let n_independent = ((grid.fmax_cpd() - grid.f0_cpd()) * span).max(1.0);
-            for p in &mut peaks {
-                p.false_alarm = Some(exponential_false_alarm(p.snr, n_independent));
-            }
-        }
-        // CLEAN's restored spectrum has no simple noise statistics.
-        Method::Clean => {}
+    if let Some(r) = &run.clean {
+        report::write_clean_files(&out, r)?;
     }
+    report::write_tables(
+        &out,
+        &run.grid,
+        &run.power,
+        run.amplitude.as_deref(),
+        run.window.as_ref(),
+    )?;
+    let (grid, power, peaks, series, t0) = (
+        &run.grid,
+        &run.power,
+        &run.peaks,
+        &run.series,
+        run.time_origin_days,
+    );
+    let extra_panel = run
+        .clean
+        .as_ref()
+        .map(|r| ("dirty".to_string(), r.dirty_power.clone()));
     report::write_plot(
         &out,
         report::PlotInput {
             args,
-            grid: &grid,
-            power: &power,
+            grid,
+            power,
             extra_panel,
-            peaks: &peaks,
+            peaks,
         },
     )?;
-    report::write_reports(&out, args, &read, t0, &grid, &peaks)?;
+    report::write_reports(&out, args, &read, t0, grid, peaks)?;
     stage.commit()?;
-    report::print_summary(&series, &peaks, &args.out);
+    report::print_summary(series, peaks, &args.out);
     Ok(())
 }

@@ -33,7 +33,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::dynamics::{DynamicsError, SpinState};
 use crate::geometry::{Geometry, GeometryError};
-use crate::rendering::RenderPath;
+use crate::progress::Progress;
+use crate::rendering::{Lightcurve, RenderError, RenderPath, Scene, render};
 use crate::scattering::{ScatteringError, ScatteringLaw};
 use crate::shapes::{Mesh, ShapeError};
 
@@ -300,6 +301,38 @@ impl Scenario {
     pub fn resolve(self, base_dir: &Path, files: &dyn Files) -> Result<Resolved, ScenarioError> {
         resolve::resolve(self, base_dir, files)
     }
+}
+
+/// Why a scenario gave no lightcurve: the scenario itself (read or resolved), or the rendering of
+/// the scene it resolved to. Front ends say which, as `tumble simulate` does (`FILE: message`, or
+/// `FILE: rendering` with the renderer's message as its cause).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RenderScenarioError {
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    #[error("rendering: {0}")]
+    Render(#[from] RenderError),
+}
+
+/// A scenario read, resolved and rendered: the one route from a scenario to its lightcurve, taken
+/// by every front end (`tumble simulate` and `tumble view`, the Python `simulate`), so that all of
+/// them give the same numbers for the same scenario. Paths in the scenario are relative to
+/// `base_dir` (the CLI: the scenario file's folder) and read through `files`.
+pub fn render_scenario(
+    scenario: Scenario,
+    base_dir: &Path,
+    files: &dyn Files,
+    progress: &dyn Progress,
+) -> Result<(Resolved, Lightcurve), RenderScenarioError> {
+    let resolved = scenario.resolve(base_dir, files)?;
+    let scene = Scene {
+        mesh: &resolved.mesh,
+        state: &resolved.state,
+        geometry: &resolved.geometry,
+        law: &resolved.law,
+    };
+    let lc = render(&scene, &resolved.times_days, resolved.path, progress)?;
+    Ok((resolved, lc))
 }
 
 #[cfg(test)]

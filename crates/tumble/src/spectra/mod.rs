@@ -40,5 +40,7 @@ pub use peaks::{
     find_peaks_with_noise, window_sidelobes,
 };
 
-// --- what front ends write ---
+// --- what front ends write, and the one spectrum they ask for ---
 pub mod report;
+mod run;
+pub use run::{SpectrumRequest, SpectrumRun, run_spectrum};
