@@ -218,12 +218,7 @@ pub fn run_survey(args: &SurveyArgs) -> Result<()> {
             Arc::new(StringArray::from(
                 truth
                     .iter()
-                    .map(|t| {
-                        t.mode.map(|m| match m {
-                            tumble::dynamics::Mode::Lam => "LAM",
-                            tumble::dynamics::Mode::Sam => "SAM",
-                        })
-                    })
+                    .map(|t| t.mode.map(tumble::dynamics::Mode::name))
                     .collect::<Vec<_>>(),
             )),
             Arc::new(Float64Array::from(

@@ -9,10 +9,12 @@
 //!
 //! Modules: [`convert`] (inputs in, reports out), [`dynamics`] (`Body`, `SpinState`,
 //! `Periods`), [`pipeline`] (`simulate`, `observe`, `spectrum`, `identify`, `analyze`, `invert`).
-//! Batch functions over many objects (`analyze_many`) are to come in a module of their own.
+//! [`batch`] (`analyze_many` over flat columns; the Arrow, pandas and Polars adapters are
+//! `python/tumble/_batch.py`, Dask and Spark `python/tumble/distributed.py`).
 
 use pyo3::prelude::*;
 
+mod batch;
 mod convert;
 mod dynamics;
 mod pipeline;
@@ -41,5 +43,7 @@ fn _tumble(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(pipeline::identify, m)?)?;
     m.add_function(wrap_pyfunction!(pipeline::analyze, m)?)?;
     m.add_function(wrap_pyfunction!(pipeline::invert, m)?)?;
+    m.add_function(wrap_pyfunction!(batch::_analyze_many_flat, m)?)?;
+    m.add_function(wrap_pyfunction!(batch::_synthetic_survey, m)?)?;
     Ok(())
 }

@@ -282,10 +282,7 @@ impl ObjectRow {
             sigma_f2_cpd: two.map(|t| t.sigma_freqs_cpd[1]),
             delta_bic: report.fit.delta_bic,
             trend_delta_bic: report.trend_delta_bic,
-            reading_mode: best.map(|r| match r.reading.mode {
-                crate::dynamics::Mode::Lam => "LAM",
-                crate::dynamics::Mode::Sam => "SAM",
-            }),
+            reading_mode: best.map(|r| r.reading.mode.name()),
             reading_basis: best.map(|r| r.basis.clone()),
             p_phi_l_days: best.map(|r| r.reading.p_phi_l_days),
             p_phi_s_days: best.map(|r| r.reading.p_phi_s_days),

@@ -8,7 +8,8 @@ keyword-only. Errors are raised as :class:`TumbleError` (a ``ValueError``) with 
 message.
 
 Functions: :func:`simulate`, :func:`observe`, :func:`spectrum`, :func:`identify`,
-:func:`analyze`, :func:`invert`. Classes: :class:`Body`, :class:`SpinState`, :class:`Periods`,
+:func:`analyze`, :func:`invert`, :func:`analyze_many` (many objects from an Arrow, pandas or
+Polars table; :mod:`tumble.distributed` runs it on Dask and Spark). Classes: :class:`Body`, :class:`SpinState`, :class:`Periods`,
 :class:`Lightcurve`, :class:`Spectrum`.
 """
 
@@ -27,6 +28,7 @@ from tumble._tumble import (
     simulate,
     spectrum,
 )
+from tumble._batch import RESULT_COLUMNS, analyze_many, synthetic_survey
 
 __all__ = [
     "Body",
@@ -36,10 +38,13 @@ __all__ = [
     "SpinState",
     "TumbleError",
     "__version__",
+    "RESULT_COLUMNS",
     "analyze",
+    "analyze_many",
     "identify",
     "invert",
     "observe",
     "simulate",
     "spectrum",
+    "synthetic_survey",
 ]

@@ -278,3 +278,21 @@ def invert(
     analysis_summary: Mapping[str, Any] | str | None = None,
 ) -> dict[str, Any]:
     """The physical-model inversion's report, as ``tumble invert``'s ``solutions.json``."""
+
+def _analyze_many_flat(
+    offsets: npt.NDArray[np.int64],
+    t_days: npt.NDArray[np.float64],
+    mag: npt.NDArray[np.float64],
+    mag_err: npt.NDArray[np.float64] | None = None,
+    block: npt.NDArray[np.int64] | None = None,
+    *,
+    preset: str = "full",
+) -> dict[str, Any]:
+    """The result columns of many objects given as flat columns (use :func:`tumble.analyze_many`)."""
+    ...
+
+def _synthetic_survey(
+    n_objects: int, *, first_case: int = 0, max_points: int = 300, seed: int = 1
+) -> dict[str, Any]:
+    """The flat columns of a synthetic survey (use :func:`tumble.synthetic_survey`)."""
+    ...

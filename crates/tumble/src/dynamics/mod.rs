@@ -58,6 +58,14 @@ pub enum Mode {
 }
 
 impl Mode {
+    /// `"LAM"` or `"SAM"`, as serde writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Mode::Lam => "LAM",
+            Mode::Sam => "SAM",
+        }
+    }
+
     /// The other mode.
     pub fn other(self) -> Mode {
         match self {
@@ -69,10 +77,7 @@ impl Mode {
 
 impl fmt::Display for Mode {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Mode::Lam => "LAM",
-            Mode::Sam => "SAM",
-        })
+        f.write_str(self.name())
     }
 }
 
