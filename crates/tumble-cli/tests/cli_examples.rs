@@ -163,7 +163,7 @@ fn readme_commands(readme: &str) -> Vec<String> {
 /// Runs the README's commands in order in `work` (which holds a copy of `examples/`): those that
 /// name a real-data file when `real` is true (copying the file in), the others when it is false.
 /// `tumble` and `cargo run ... -p tumble-cli --` are the binary under test; `cargo test` is this
-/// suite and is not run again; `tumble recovery` runs 2 cases instead of 100 (3 minutes).
+/// suite and is not run again, nor is `pip` (the Python step of `.ci/run`); `tumble recovery` runs 2 cases instead of 100 (3 minutes).
 /// Returns how many ran.
 fn run_readme(work: &Path, real: bool) -> usize {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
@@ -184,6 +184,9 @@ fn run_readme(work: &Path, real: bool) -> usize {
         let mut args: Vec<String> = match words[0].as_str() {
             "tumble" => words.split_off(1),
             "cargo" if words[1] == "test" => continue,
+            // The Python package's install (`pip install ./crates/tumble-py`) is .ci/run's
+            // Python step, which installs it into a fresh venv and runs its tests.
+            "pip" => continue,
             "cargo" if words[1] == "run" => {
                 let sep = words
                     .iter()
