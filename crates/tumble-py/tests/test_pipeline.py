@@ -127,6 +127,9 @@ def test_fft_spectrum_is_the_cli(cli, simulated, tmp_path):
     assert np.array_equal(got.power, want["spectrum"]["power"])
     assert np.array_equal(got.amplitude, want["spectrum"]["amplitude"])
     assert plain(got.peaks) == want["peaks"]
+    # A padding factor whose transform cannot be allocated is refused, not an abort.
+    with pytest.raises(tumble.TumbleError, match="zero_pad_factor"):
+        tumble.spectrum(lc["time_days"], lc["mag"], method="fft", zero_pad=10**9)
 
 
 def test_spectrum_input_checks(observed):

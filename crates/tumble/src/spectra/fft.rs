@@ -125,6 +125,15 @@ pub fn fft_power_spectrum(
             value: opts.zero_pad_factor as f64,
             reason: "the padded length overflows",
         })?;
+    // A transform longer than the largest grid is a mistake in the factor, not a request: refused
+    // here rather than failing to allocate (which aborts the process).
+    if len > super::MAX_GRID_LEN {
+        return Err(SpectraError::InvalidParameter {
+            name: "zero_pad_factor",
+            value: opts.zero_pad_factor as f64,
+            reason: "the padded transform would exceed 2^28 points",
+        });
+    }
     let mean = series.mag().iter().sum::<f64>() / n as f64;
     let taper = |j: usize| match opts.taper {
         Taper::None => 1.0,
