@@ -78,9 +78,8 @@ pub fn _synthetic_survey<'py>(
             "n_objects must be positive and max_points at least 20, got {n_objects} and {max_points}"
         )));
     }
-    let s = py.detach(|| {
-        batch::synthetic_survey(n_objects, first_case, max_points, seed, &NoProgress)
-    });
+    let s =
+        py.detach(|| batch::synthetic_survey(n_objects, first_case, max_points, seed, &NoProgress));
     let out = PyDict::new(py);
     let offsets: Vec<i64> = s.offsets.iter().map(|&o| o as i64).collect();
     out.set_item("offsets", PyArray1::from_vec(py, offsets))?;

@@ -19,7 +19,10 @@ fn bench(c: &mut Criterion) {
         .expect("one-thread pool");
     let mut g = c.benchmark_group("batch_300_points_one_core");
     g.sample_size(10);
-    for (preset, n) in [(Preset::Screen, SCREEN_OBJECTS), (Preset::Full, FULL_OBJECTS)] {
+    for (preset, n) in [
+        (Preset::Screen, SCREEN_OBJECTS),
+        (Preset::Full, FULL_OBJECTS),
+    ] {
         let sub = tumble::batch::Objects::new(
             &survey.offsets[..=n],
             &survey.t_days[..survey.offsets[n]],
