@@ -245,8 +245,11 @@ impl ParquetOut {
         if let Some(w) = self.writer.take() {
             w.close()?;
         }
-        fs::rename(&self.part, &self.dest)
-            .with_context(|| format!("cannot move the output onto {}", self.dest.display()))?;
+        if let Err(e) = fs::rename(&self.part, &self.dest) {
+            let _ = fs::remove_file(&self.part);
+            return Err(e)
+                .with_context(|| format!("cannot move the output onto {}", self.dest.display()));
+        }
         Ok(())
     }
 }
