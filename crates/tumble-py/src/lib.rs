@@ -43,6 +43,7 @@ fn _tumble(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(pipeline::identify, m)?)?;
     m.add_function(wrap_pyfunction!(pipeline::analyze, m)?)?;
     m.add_function(wrap_pyfunction!(pipeline::invert, m)?)?;
+    m.add("_ROW_COLUMNS", tumble::batch::ROW_COLUMNS.to_vec())?;
     m.add_function(wrap_pyfunction!(batch::_analyze_many_flat, m)?)?;
     m.add_function(wrap_pyfunction!(batch::_synthetic_survey, m)?)?;
     Ok(())

@@ -20,31 +20,14 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from tumble._tumble import TumbleError, _analyze_many_flat
+from tumble._tumble import _ROW_COLUMNS, TumbleError, _analyze_many_flat
 
-#: The result columns, in order (``tumble::batch::ROW_COLUMNS``).
-RESULT_COLUMNS = (
-    "n_points",
-    "verdict",
-    "tumbling",
-    "cannot_answer",
-    "single_freq_cpd",
-    "sigma_single_freq_cpd",
-    "f1_cpd",
-    "sigma_f1_cpd",
-    "f2_cpd",
-    "sigma_f2_cpd",
-    "delta_bic",
-    "trend_delta_bic",
-    "reading_mode",
-    "reading_basis",
-    "p_phi_l_days",
-    "p_phi_s_days",
-    "p_psi_days",
-    "readings",
-    "indistinguishable_readings",
-    "error",
-)
+#: The result columns, in order (the library's ``tumble::batch::ROW_COLUMNS``).
+RESULT_COLUMNS = tuple(_ROW_COLUMNS)
+# Their Arrow types: these are uint64 and bool, the strings string, the rest float64.
+UINT_COLUMNS = ("n_points", "readings", "indistinguishable_readings")
+BOOL_COLUMNS = ("tumbling", "cannot_answer")
+STR_COLUMNS = ("verdict", "reading_mode", "reading_basis", "error")
 
 
 def _pyarrow():
@@ -204,9 +187,9 @@ def analyze_many(
         valid = out.get(f"{name}__valid")
         if valid is not None:
             arrays.append(pa.array(v, type=pa.float64(), mask=~valid))
-        elif name in ("n_points", "readings", "indistinguishable_readings"):
+        elif name in UINT_COLUMNS:
             arrays.append(pa.array(v, type=pa.uint64()))
-        elif name in ("tumbling", "cannot_answer"):
+        elif name in BOOL_COLUMNS:
             arrays.append(pa.array(v, type=pa.bool_()))
         else:
             arrays.append(pa.array(v, type=pa.string()))
@@ -221,9 +204,9 @@ def _fail_row(out: dict, k: int, why: str) -> None:
         if valid is not None:
             out[name][k] = np.nan
             valid[k] = False
-        elif name in ("n_points", "readings", "indistinguishable_readings"):
+        elif name in UINT_COLUMNS:
             out[name][k] = 0
-        elif name in ("tumbling", "cannot_answer"):
+        elif name in BOOL_COLUMNS:
             out[name][k] = False
         else:
             out[name][k] = None

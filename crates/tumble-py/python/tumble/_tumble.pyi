@@ -279,6 +279,8 @@ def invert(
 ) -> dict[str, Any]:
     """The physical-model inversion's report, as ``tumble invert``'s ``solutions.json``."""
 
+_ROW_COLUMNS: list[str]
+
 def _analyze_many_flat(
     offsets: npt.NDArray[np.int64],
     t_days: npt.NDArray[np.float64],

@@ -30,12 +30,10 @@ from __future__ import annotations
 
 from typing import Iterable, Iterator, Sequence
 
+from tumble._batch import BOOL_COLUMNS as _BOOL_COLUMNS
 from tumble._batch import RESULT_COLUMNS, analyze_many
-
-# The Arrow types of the result columns (see tumble._batch).
-_UINT_COLUMNS = ("n_points", "readings", "indistinguishable_readings")
-_BOOL_COLUMNS = ("tumbling", "cannot_answer")
-_STR_COLUMNS = ("verdict", "reading_mode", "reading_basis", "error")
+from tumble._batch import STR_COLUMNS as _STR_COLUMNS
+from tumble._batch import UINT_COLUMNS as _UINT_COLUMNS
 
 
 def result_schema(keep_fields: Sequence = ()):

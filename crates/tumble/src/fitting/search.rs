@@ -361,6 +361,11 @@ pub fn analyze(
             fit(data, &c.freqs_cpd, order, true).ok()
         })
         .filter(|f| f.freqs_cpd[0] >= fmin_base)
+        .collect::<Vec<Fit>>()
+        // In candidate order: rayon's `min_by` may return any of equal minima (two seeds that
+        // converge to one BIC with errors apart in the last bits), which made the result depend
+        // on the thread schedule.
+        .into_iter()
         .min_by(|a, b| a.bic.total_cmp(&b.bic))
         .ok_or_else(|| FitError::NoSolution {
             what: "single-period series",
