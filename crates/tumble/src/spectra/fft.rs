@@ -59,20 +59,41 @@ pub(crate) fn next_fast_len(n: usize) -> usize {
     }
 }
 
-/// The complex FFT plan of `len` points in `direction`, from one planner shared by every NUFFT of
-/// the process (planning costs as much as a transform of the benchmark sizes). A planner builds
-/// the same plan for a length whether fresh or cached, so caching changes no bits.
+/// The complex FFT plan of `len` points in `direction`, cached for the process (planning costs
+/// as much as a transform of the benchmark sizes). Each plan comes from a fresh planner: a shared
+/// rustfft planner reuses the inner transforms it already holds, so the plan of a length, and the
+/// last bits of its output, depended on what the process had planned before (found by
+/// `analyze-many`, whose rows changed with the objects analysed before them).
 pub(crate) fn fft_plan(
     len: usize,
     direction: rustfft::FftDirection,
 ) -> std::sync::Arc<dyn rustfft::Fft<f64>> {
-    static PLANNER: std::sync::OnceLock<std::sync::Mutex<rustfft::FftPlanner<f64>>> =
-        std::sync::OnceLock::new();
-    let planner = PLANNER.get_or_init(|| std::sync::Mutex::new(rustfft::FftPlanner::new()));
-    // A poisoned lock only means another thread panicked while planning; the cache is still usable.
-    let mut guard = planner.lock().unwrap_or_else(|e| e.into_inner());
-    guard.plan_fft(len, direction)
+    type Plans = Vec<(
+        usize,
+        rustfft::FftDirection,
+        std::sync::Arc<dyn rustfft::Fft<f64>>,
+    )>;
+    static PLANS: std::sync::OnceLock<std::sync::Mutex<Plans>> = std::sync::OnceLock::new();
+    let plans = PLANS.get_or_init(|| std::sync::Mutex::new(Vec::new()));
+    {
+        // A poisoned lock only means another thread panicked; the cached plans are immutable.
+        let mut c = plans.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(i) = c.iter().position(|(l, d, _)| *l == len && *d == direction) {
+            let p = c.remove(i);
+            let fft = p.2.clone();
+            c.insert(0, p);
+            return fft;
+        }
+    }
+    let fft = rustfft::FftPlanner::new().plan_fft(len, direction);
+    let mut c = plans.lock().unwrap_or_else(|e| e.into_inner());
+    c.insert(0, (len, direction, fft.clone()));
+    c.truncate(FFT_PLAN_CACHE);
+    fft
 }
+
+/// FFT plans kept, most recent first.
+const FFT_PLAN_CACHE: usize = 64;
 
 /// The FFT power spectrum of an evenly sampled series (mean subtracted), `0..=` Nyquist:
 /// `|X_k / sum w|^2` ([`SpectrumKind::Fft`]; [`Spectrum::amplitude`] gives the amplitudes).
@@ -167,4 +188,40 @@ pub fn fft_power_spectrum(
         },
         t_ref_days: t[0],
     })
+}
+#[cfg(test)]
+mod tests {
+    use super::{fft_plan, next_fast_len};
+    use num_complex::Complex64;
+    use rustfft::FftDirection;
+
+    /// Every transform length the NUFFT can ask for (up to 4096), planned after all the others:
+    /// its output must be bit for bit that of a plan from a fresh planner. A shared planner failed
+    /// this (its plans reuse the inner transforms it already holds).
+    #[test]
+    fn fft_plans_do_not_depend_on_what_was_planned_before() {
+        let mut lens: Vec<usize> = (8..=4096).map(next_fast_len).collect();
+        lens.dedup();
+        for &len in lens.iter().rev() {
+            fft_plan(len, FftDirection::Inverse);
+        }
+        for &len in &lens {
+            let input: Vec<Complex64> = (0..len)
+                .map(|k| Complex64::new((k as f64 * 0.37).sin(), (k as f64 * 1.3).cos()))
+                .collect();
+            let mut a = input.clone();
+            fft_plan(len, FftDirection::Inverse).process(&mut a);
+            let mut b = input;
+            rustfft::FftPlanner::new()
+                .plan_fft(len, FftDirection::Inverse)
+                .process(&mut b);
+            assert!(
+                a.iter()
+                    .zip(&b)
+                    .all(|(x, y)| x.re.to_bits() == y.re.to_bits()
+                        && x.im.to_bits() == y.im.to_bits()),
+                "length {len}"
+            );
+        }
+    }
 }
