@@ -3,6 +3,9 @@ often the screen is right.
 
     python examples/survey_dask.py --objects 100000 --workers 2 --out survey/
 
+``--preset quick`` (the default) is the survey's first stage (flags and periods, no readings);
+``screen`` and ``full`` also read the flagged objects, some 40 and 150 times slower.
+
 1. The survey: ``tumble.synthetic_survey`` (the injection-recovery harness's random tumblers and
    principal-axis controls, calibrated photometry, at most 300 points each), written as Parquet
    one row group at a time (memory does not grow with the survey).
@@ -58,7 +61,7 @@ def main(argv=None):
     ap.add_argument("--objects", type=int, default=2000)
     ap.add_argument("--row-group", type=int, default=500)
     ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--preset", default="screen", choices=["screen", "full"])
+    ap.add_argument("--preset", default="quick", choices=["quick", "screen", "full"])
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--out", type=Path, default=Path("survey"))
     args = ap.parse_args(argv)

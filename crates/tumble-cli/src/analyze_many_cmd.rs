@@ -27,7 +27,8 @@ pub struct AnalyzeManyArgs {
     /// Output Parquet file (written whole or not at all).
     #[arg(long)]
     pub out: PathBuf,
-    /// full: the analysis of `tumble analyze`; screen: a cheaper search for surveys.
+    /// full: the analysis of `tumble analyze`; screen: a cheaper search for surveys; quick: the
+    /// survey's first stage, flags and periods without readings.
     #[arg(long, default_value = "full")]
     pub preset: String,
     /// Input columns copied to the output before the results (default: id, if present).

@@ -16,6 +16,8 @@ import tumble
 # Objects of the engine comparison (TUMBLE_BATCH_OBJECTS overrides: the 10,000-object run of the
 # project's notes uses the same test).
 N_OBJECTS = int(os.environ.get("TUMBLE_BATCH_OBJECTS", "24"))
+# The preset of the engine comparison (TUMBLE_BATCH_PRESET overrides).
+PRESET = os.environ.get("TUMBLE_BATCH_PRESET", "screen")
 ROW_GROUP = max(1, N_OBJECTS // 3)
 
 
@@ -37,26 +39,37 @@ def survey(cli, tmp_path_factory):
     path = d / "survey.parquet"
     cli("survey", "--objects", N_OBJECTS, "--points", 300, "--row-group", ROW_GROUP, "--out", path)
     rows = d / "rows.parquet"
-    cli("analyze-many", path, "--preset", "screen", "--out", rows)
+    cli("analyze-many", path, "--preset", PRESET, "--out", rows)
     return path, pq.read_table(rows)
 
 
 def test_arrow_pandas_and_polars_give_the_cli_rows(survey):
     path, cli_rows = survey
     table = pq.read_table(path)
-    out = tumble.analyze_many(table, preset="screen")
+    out = tumble.analyze_many(table, preset=PRESET)
     # Arrow in: the same schema (the kept id keeps its field) and the same values.
     assert out.schema == cli_rows.schema
     assert out.equals(cli_rows)
     want = values(cli_rows)
-    assert values(tumble.analyze_many(table.to_pandas(), preset="screen")) == want
-    assert values(tumble.analyze_many(table.to_batches()[0], preset="screen")) == values(
+    assert values(tumble.analyze_many(table.to_pandas(), preset=PRESET)) == want
+    assert values(tumble.analyze_many(table.to_batches()[0], preset=PRESET)) == values(
         cli_rows.slice(0, table.to_batches()[0].num_rows)
     )
     import polars as pl
 
-    assert values(tumble.analyze_many(pl.from_arrow(table), preset="screen")) == want
+    assert values(tumble.analyze_many(pl.from_arrow(table), preset=PRESET)) == want
     assert list(out.column_names) == ["id", *tumble.RESULT_COLUMNS]
+
+
+def test_the_quick_preset_gives_the_cli_rows_and_reads_nothing(survey, cli, tmp_path):
+    path, _ = survey
+    rows = tmp_path / "quick.parquet"
+    cli("analyze-many", path, "--preset", "quick", "--out", rows)
+    want = pq.read_table(rows)
+    got = tumble.analyze_many(pq.read_table(path), preset="quick")
+    assert got.equals(want)
+    assert got.column("reading_mode").null_count == got.num_rows
+    assert sum(got.column("tumbling").to_pylist()) > 0
 
 
 def test_synthetic_survey_is_the_cli_survey(survey):
@@ -89,9 +102,9 @@ def test_bad_objects_get_the_cli_error_rows(cli, tmp_path):
     table = bad_table()
     path = tmp_path / "bad.parquet"
     pq.write_table(table, path)
-    cli("analyze-many", path, "--preset", "screen", "--out", tmp_path / "rows.parquet")
+    cli("analyze-many", path, "--preset", PRESET, "--out", tmp_path / "rows.parquet")
     want = pq.read_table(tmp_path / "rows.parquet")
-    out = tumble.analyze_many(table, preset="screen")
+    out = tumble.analyze_many(table, preset=PRESET)
     assert values(out) == values(want)
     errors = out.column("error").to_pylist()
     assert errors[0] is None
@@ -123,7 +136,7 @@ def test_bad_options_raise():
         tumble.analyze_many(table, keep=["name"])
     with pytest.raises(tumble.TumbleError, match="offsets"):
         tumble._tumble._analyze_many_flat(
-            np.array([0, 5]), np.arange(3.0), np.arange(3.0), preset="screen"
+            np.array([0, 5]), np.arange(3.0), np.arange(3.0), preset=PRESET
         )
 
 
@@ -140,7 +153,7 @@ def test_dask_gives_the_cli_rows(survey):
     ) as cluster, Client(cluster):
         ddf = dd.read_parquet(path, dtype_backend="pyarrow", split_row_groups=True)
         assert ddf.npartitions == pq.ParquetFile(path).num_row_groups
-        got = td.dask_analyze(ddf, preset="screen").compute()
+        got = td.dask_analyze(ddf, preset=PRESET).compute()
     table = pa.Table.from_pandas(got, preserve_index=False)
     assert values(table) == values(cli_rows)
 
@@ -164,7 +177,7 @@ def test_spark_gives_the_cli_rows(survey, tmp_path):
     )
     try:
         df = spark.read.parquet(str(path))
-        rows = td.spark_analyze(df, preset="screen")
+        rows = td.spark_analyze(df, preset=PRESET)
         got = rows.toArrow().sort_by("id")
     finally:
         spark.stop()

@@ -8,11 +8,12 @@ use tumble::batch::{Preset, analyze_many, synthetic_survey};
 use tumble::progress::NoProgress;
 
 /// Objects per measured call: the first of the survey (seed 1), tumblers and controls.
+const QUICK_OBJECTS: usize = 40;
 const SCREEN_OBJECTS: usize = 8;
 const FULL_OBJECTS: usize = 2;
 
 fn bench(c: &mut Criterion) {
-    let survey = synthetic_survey(SCREEN_OBJECTS, 0, 300, 1, &NoProgress);
+    let survey = synthetic_survey(QUICK_OBJECTS, 0, 300, 1, &NoProgress);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(1)
         .build()
@@ -20,6 +21,7 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("batch_300_points_one_core");
     g.sample_size(10);
     for (preset, n) in [
+        (Preset::Quick, QUICK_OBJECTS),
         (Preset::Screen, SCREEN_OBJECTS),
         (Preset::Full, FULL_OBJECTS),
     ] {

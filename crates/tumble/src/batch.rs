@@ -19,19 +19,37 @@
 //!
 //! # Presets
 //!
-//! [`Preset::Full`] is the analysis of `tumble analyze` with its defaults. [`Preset::Screen`] is a
-//! cheaper search for screening a survey: three periodogram seeds, the
-//! two-period series at order 3 (scans at order 2) and never above it, three candidates, and the
-//! eight simplest readings ranked with the two best refined. Measured on 40 of the harness's cases
-//! thinned to 300 points, one core: it takes a sixth to a seventh of the full analysis's time and
-//! decides tumbling as often (33 of 40 right for both) and finds the true lattice as often (18 of
-//! 31), but its best reading is the true one less often; a tumbler it flags is meant to be
-//! followed up with the full analysis.
+//! - [`Preset::Full`] is the analysis of `tumble analyze` with its defaults.
+//! - [`Preset::Screen`] is a cheaper search for screening a survey: three periodogram seeds, the
+//!   two-period series at order 3 (scans at order 2) and never above it, three candidates, and
+//!   the eight simplest readings ranked with the two best refined.
+//! - [`Preset::Quick`] is the first stage of a survey: it flags the tumblers and measures their
+//!   two periods, and reads nothing (the reading columns are null). Its search is the same
+//!   search, narrowed where injection and recovery showed it costs little: two periodogram
+//!   seeds, two peaks of the single-period fit's residuals paired with its frequency
+//!   ([`SearchOptions::residual_seeds`](crate::fitting::SearchOptions::residual_seeds)), five
+//!   prewhitened lines whose relations are searched over the four strongest without aliases,
+//!   boxes of `+-0.5/T`, only the best single-period scan and the two best two-period starts
+//!   refined (at order 2), and the best refitted once at its best order up to 3
+//!   ([`SearchOptions::lean_refits`](crate::fitting::SearchOptions::lean_refits)). The flagged
+//!   objects are then read with `screen` or `full`.
+//!
+//! Measured on the 300 objects of [`synthetic_survey`] (seed 1, at most 300 points each: 246
+//! tumblers, 54 principal-axis controls) by `examples/preset_recovery.rs`, one core:
+//!
+//! | preset | time per object | tumblers flagged | controls flagged | true lattice | best reading true |
+//! |---|---|---|---|---|---|
+//! | `quick` | 25 ms | 231 (93.9%) | 0 | 205 (83%) | (none read) |
+//! | `screen` | 0.9 s | 239 (97.2%) | 0 | 207 (84%) | 37 (15%) |
+//!
+//! (`full` takes 3 s per object.) The true lattice is the one a reading of the true state
+//! needs: both true frequencies are small integer combinations of the adopted pair and back.
 
 use rayon::prelude::*;
 
 use crate::analysis::{self, AnalysisOptions, Report, Verdict};
 use crate::fitting::FitData;
+use crate::fitting::lines::RelationSearch;
 use crate::progress::{NoProgress, Progress};
 use crate::timeseries::TimeSeries;
 
@@ -43,6 +61,20 @@ pub const FULL_SEED_PEAKS: usize = 6;
 /// candidates).
 pub const SCREEN_ORDER: usize = 3;
 
+/// Periodogram peaks that seed the quick preset (each gives a base and its half).
+pub const QUICK_SEED_PEAKS: usize = 2;
+/// Peaks of the single-period fit's residuals paired with its frequency (quick preset).
+pub const QUICK_RESIDUAL_SEEDS: usize = 2;
+/// Box scans refined by Levenberg-Marquardt (quick preset).
+pub const QUICK_PAIRS_REFINED: usize = 2;
+
+/// Half width (and step) of the quick preset's scan boxes, in `1/T` (the default: 1, step 0.5).
+pub const QUICK_BOX_HALF_WIDTH_RESOLUTIONS: f64 = 0.5;
+/// Lines prewhitened by the quick preset (default 10).
+pub const QUICK_LINES: usize = 5;
+/// Strongest prewhitened lines whose pairs span the quick preset's relation lattices (default 6).
+pub const QUICK_RELATION_PAIR_LINES: usize = 4;
+
 /// How thoroughly each object is searched.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -51,20 +83,23 @@ pub enum Preset {
     Full,
     /// The cheaper survey screen (module docs).
     Screen,
+    /// The fast first stage of a survey (module docs): flags and periods, no readings.
+    Quick,
 }
 
 impl Preset {
-    pub const ALL: [Preset; 2] = [Preset::Full, Preset::Screen];
+    pub const ALL: [Preset; 3] = [Preset::Full, Preset::Screen, Preset::Quick];
 
     /// The preset's name, as the front ends spell it.
     pub fn name(self) -> &'static str {
         match self {
             Preset::Full => "full",
             Preset::Screen => "screen",
+            Preset::Quick => "quick",
         }
     }
 
-    /// The preset named `name` (`"full"` or `"screen"`).
+    /// The preset named `name` (`"full"`, `"screen"` or `"quick"`).
     pub fn from_name(name: &str) -> Result<Preset, BatchError> {
         Preset::ALL
             .into_iter()
@@ -88,6 +123,28 @@ impl Preset {
             o.max_readings = 8;
             o.rank.refined_readings = 2;
         }
+        if self == Preset::Quick {
+            let s = &mut o.search;
+            // Candidates refined at order 2, the best at its best order up to 3.
+            s.order = 2;
+            s.max_order = SCREEN_ORDER;
+            s.single_max_order = s.single_max_order.min(4);
+            s.search_order = 2;
+            s.seed_peaks = QUICK_SEED_PEAKS;
+            s.box_half_width_resolutions = QUICK_BOX_HALF_WIDTH_RESOLUTIONS;
+            s.box_step_resolutions = QUICK_BOX_HALF_WIDTH_RESOLUTIONS;
+            s.relations = RelationSearch {
+                pair_lines: QUICK_RELATION_PAIR_LINES,
+                aliases: 0,
+                lines: QUICK_LINES,
+            };
+            s.residual_seeds = QUICK_RESIDUAL_SEEDS;
+            s.single_refined = 1;
+            s.pairs_refined = QUICK_PAIRS_REFINED;
+            s.max_candidates = QUICK_PAIRS_REFINED;
+            s.lean_refits = true;
+            o.readings = false;
+        }
         o
     }
 }
@@ -104,7 +161,7 @@ pub enum BatchError {
         got: usize,
         points: usize,
     },
-    #[error("unknown preset {0:?} (use \"full\" or \"screen\")")]
+    #[error("unknown preset {0:?} (use \"full\", \"screen\" or \"quick\")")]
     UnknownPreset(String),
     #[error(transparent)]
     Analysis(#[from] analysis::AnalysisError),

@@ -642,6 +642,68 @@ fn term_to_l(
     }
 }
 
+/// The checked options of [`interpret`]: the nominal shape's bounds, the body that names the
+/// bounds, and the shape grid.
+struct Prepared {
+    nominal: Option<(Body, [[Option<f64>; 2]; 2])>,
+    reference: Body,
+    shapes: ShapeScan,
+}
+
+fn prepare(opts: &InterpretOptions) -> Result<Prepared, InterpretError> {
+    validate_range("b_over_a", opts.axis_ratios.b_over_a)?;
+    validate_range("c_over_a", opts.axis_ratios.c_over_a)?;
+    let (b_hi, c_lo) = (opts.axis_ratios.b_over_a[1], opts.axis_ratios.c_over_a[0]);
+    if c_lo > b_hi {
+        return Err(InterpretError::EmptyShapeRange { b_hi, c_lo });
+    }
+    if !(2..=MAX_GRID_POINTS).contains(&opts.grid_points) {
+        return Err(InterpretError::InvalidGridPoints {
+            grid_points: opts.grid_points,
+            min: 2,
+            max: MAX_GRID_POINTS,
+        });
+    }
+    let nominal = match opts.nominal_semi_axes_km {
+        None => None,
+        Some(semi_axes_km) => {
+            let invalid = |source| InterpretError::InvalidNominalShape {
+                semi_axes_km,
+                source,
+            };
+            let body = Body::from_semi_axes_km(semi_axes_km).map_err(invalid)?;
+            if body.is_spherical() {
+                return Err(invalid(DynamicsError::Sphere {
+                    moment: body.moments_km2()[0],
+                }));
+            }
+            let mut bounds = [[None; 2]; 2];
+            for mode in MODES {
+                for conv in CONVENTIONS {
+                    bounds[mode_index(mode)][conv_index(conv)] = min_ratio_of(&body, mode, conv)?;
+                }
+            }
+            Some((body, bounds))
+        }
+    };
+    // Any body with both modes names the bounds.
+    let reference = Body::from_semi_axes_km([3.0, 2.0, 1.0])?;
+    let shapes = ShapeScan::new(&opts.axis_ratios, opts.grid_points)?;
+    Ok(Prepared {
+        nominal,
+        reference,
+        shapes,
+    })
+}
+
+impl InterpretOptions {
+    /// Check the options as [`interpret`] does, without reading anything (the readings' states
+    /// are solved by the inverse problem, most of a reading's cost).
+    pub fn validate(&self) -> Result<(), InterpretError> {
+        prepare(self).map(|_| ())
+    }
+}
+
 /// Every physical reading of the fitted base frequencies `f1_cpd`, `f2_cpd` (c/d) with the fit's
 /// significant terms `(j, k)` of `j f1 + k f2`, ordered as in the module docs.
 ///
@@ -697,44 +759,11 @@ pub fn interpret(
     if f1_cpd == f2_cpd {
         return Err(InterpretError::EqualFrequencies { f_cpd: f1_cpd });
     }
-    validate_range("b_over_a", opts.axis_ratios.b_over_a)?;
-    validate_range("c_over_a", opts.axis_ratios.c_over_a)?;
-    let (b_hi, c_lo) = (opts.axis_ratios.b_over_a[1], opts.axis_ratios.c_over_a[0]);
-    if c_lo > b_hi {
-        return Err(InterpretError::EmptyShapeRange { b_hi, c_lo });
-    }
-    if !(2..=MAX_GRID_POINTS).contains(&opts.grid_points) {
-        return Err(InterpretError::InvalidGridPoints {
-            grid_points: opts.grid_points,
-            min: 2,
-            max: MAX_GRID_POINTS,
-        });
-    }
-    let nominal = match opts.nominal_semi_axes_km {
-        None => None,
-        Some(semi_axes_km) => {
-            let invalid = |source| InterpretError::InvalidNominalShape {
-                semi_axes_km,
-                source,
-            };
-            let body = Body::from_semi_axes_km(semi_axes_km).map_err(invalid)?;
-            if body.is_spherical() {
-                return Err(invalid(DynamicsError::Sphere {
-                    moment: body.moments_km2()[0],
-                }));
-            }
-            let mut bounds = [[None; 2]; 2];
-            for mode in MODES {
-                for conv in CONVENTIONS {
-                    bounds[mode_index(mode)][conv_index(conv)] = min_ratio_of(&body, mode, conv)?;
-                }
-            }
-            Some((body, bounds))
-        }
-    };
-    // Any body with both modes names the bounds.
-    let reference = Body::from_semi_axes_km([3.0, 2.0, 1.0])?;
-    let shapes = ShapeScan::new(&opts.axis_ratios, opts.grid_points)?;
+    let Prepared {
+        nominal,
+        reference,
+        shapes,
+    } = prepare(opts)?;
 
     let multipliers: &[u32] = if opts.psi_harmonics { &[1, 2] } else { &[1] };
     let mut readings = Vec::with_capacity(8 * multipliers.len());

@@ -1315,6 +1315,18 @@ fn bad_input_gives_typed_errors() {
             box_step_resolutions: 2.0,
             ..SearchOptions::default()
         },
+        SearchOptions {
+            single_refined: 0,
+            ..SearchOptions::default()
+        },
+        SearchOptions {
+            pairs_refined: 0,
+            ..SearchOptions::default()
+        },
+        SearchOptions {
+            residual_seeds: 11,
+            ..SearchOptions::default()
+        },
     ];
     for o in &bad_opts {
         assert!(
@@ -1495,4 +1507,132 @@ fn global_scan_finds_an_unseeded_pair() {
         best.freqs_cpd
     );
     assert!(a.single_period_rejected);
+}
+
+/// A strong single period, and a weak second period whose lines the periodogram's strongest
+/// peak does not name: seeded by one peak (a base and its half, which make no usable pair) and
+/// no prewhitened lines, the search has no pair to try and keeps one
+/// period. One peak of the single fit's residuals, paired with its frequency, finds the second
+/// period.
+#[test]
+fn residual_seeds_find_a_second_period_the_seed_peaks_miss() {
+    let mut rng = Pcg64Mcg::seed_from_u64(4242);
+    let t = consecutive_nights(&mut rng, 8, 6.0, 10.0);
+    // A double-peaked rotation at 1.55 c/d (its strongest line at 3.1 c/d) and a weak second
+    // period at 1.37 c/d with a combination line.
+    let (f1, f2) = (1.55, 1.37);
+    let mag: Vec<f64> = t
+        .iter()
+        .map(|&t| {
+            0.20 * (TAU * 2.0 * f1 * t).cos()
+                + 0.03 * (TAU * f1 * t + 0.4).cos()
+                + 0.05 * (TAU * f2 * t + 1.0).cos()
+                + 0.03 * (TAU * (2.0 * f1 + f2) * t + 2.0).cos()
+                + 0.004 * rng.sample::<f64, _>(StandardNormal)
+        })
+        .collect();
+    let err = vec![0.004; t.len()];
+    let data = FitData::new(&t, &mag, Some(&err)).unwrap();
+    let base = SearchOptions {
+        seed_peaks: 1,
+        line_seeds: false,
+        ..SearchOptions::default()
+    };
+    let without = tumble::fitting::analyze(&data, &base, &NoProgress).unwrap();
+    assert!(!without.single_period_rejected, "{:?}", without.delta_bic);
+    let with = tumble::fitting::analyze(
+        &data,
+        &SearchOptions {
+            residual_seeds: 2,
+            ..base
+        },
+        &NoProgress,
+    )
+    .unwrap();
+    assert!(with.single_period_rejected, "{:?}", with.delta_bic);
+    let two = with.two.as_ref().unwrap();
+    // The pair spans the lattice of (f2, f1): each true frequency an integer combination of the
+    // fitted pair, to well within a resolution element.
+    let res = 1.0 / data.span_days();
+    for truth in [f1, f2] {
+        let on = (-3i32..=3).any(|a| {
+            (-3i32..=3).any(|b| {
+                (f64::from(a) * two.freqs_cpd[0] + f64::from(b) * two.freqs_cpd[1] - truth).abs()
+                    < 0.05 * res
+            })
+        });
+        assert!(on, "{truth} is not on the lattice of {:?}", two.freqs_cpd);
+    }
+}
+
+/// Refining the best `pairs_refined` starts, with the bound above their number, is the search
+/// that refines all: the same analysis, bit for bit (the choice keeps the starts' order).
+#[test]
+fn refining_every_start_by_count_is_the_default_search() {
+    let mut rng = Pcg64Mcg::seed_from_u64(77);
+    let t = consecutive_nights(&mut rng, 5, 6.0, 10.0);
+    let mag: Vec<f64> = t
+        .iter()
+        .map(|&t| {
+            0.2 * (TAU * 2.3 * t).cos()
+                + 0.1 * (TAU * 3.9 * t + 0.5).cos()
+                + 0.05 * (TAU * 6.2 * t + 1.5).cos()
+                + 0.005 * rng.sample::<f64, _>(StandardNormal)
+        })
+        .collect();
+    let data = FitData::new(&t, &mag, None).unwrap();
+    let all = tumble::fitting::analyze(&data, &SearchOptions::default(), &NoProgress).unwrap();
+    assert!(all.pairs_scanned > 1);
+    let by_count = SearchOptions {
+        pairs_refined: 10_000,
+        single_refined: 10_000,
+        ..SearchOptions::default()
+    };
+    let counted = tumble::fitting::analyze(&data, &by_count, &NoProgress).unwrap();
+    // Relation seeds are ranked by their own chi-square when counted, last when not: with
+    // every start refined the order of the candidates is the same.
+    assert_eq!(counted, all);
+    // One refined start: at most one candidate from the box scans and relations.
+    let one = SearchOptions {
+        pairs_refined: 1,
+        ..SearchOptions::default()
+    };
+    let single_start = tumble::fitting::analyze(&data, &one, &NoProgress).unwrap();
+    assert!(single_start.candidates.len() <= 1);
+    assert_eq!(single_start.single, all.single);
+}
+
+/// Prewhitening stopped after `k` lines finds the first `k` lines of the full run: each line is
+/// found in the residuals of the joint fit of the lines before it.
+#[test]
+fn prewhitening_at_most_k_lines_finds_the_first_k() {
+    let mut rng = Pcg64Mcg::seed_from_u64(9);
+    let t = consecutive_nights(&mut rng, 6, 6.0, 10.0);
+    let freqs = [1.7, 2.9, 4.4, 5.3, 7.1];
+    let mag: Vec<f64> = t
+        .iter()
+        .map(|&t| {
+            freqs
+                .iter()
+                .enumerate()
+                .map(|(i, &f)| 0.2 / (i + 1) as f64 * (TAU * f * t + i as f64).cos())
+                .sum::<f64>()
+                + 0.003 * rng.sample::<f64, _>(StandardNormal)
+        })
+        .collect();
+    let data = FitData::new(&t, &mag, None).unwrap();
+    let full = tumble::fitting::lines::prewhiten(&data, 0.5, 10.0);
+    assert!(full.len() >= 5, "{}", full.len());
+    for k in [1, 3] {
+        let some = tumble::fitting::lines::prewhiten_at_most(&data, 0.5, 10.0, k);
+        assert_eq!(some.len(), k);
+        for l in &some {
+            assert!(
+                full.iter().any(|m| m.freq_cpd == l.freq_cpd),
+                "{} not among {:?}",
+                l.freq_cpd,
+                full.iter().map(|m| m.freq_cpd).collect::<Vec<_>>()
+            );
+        }
+    }
 }

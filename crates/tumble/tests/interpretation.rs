@@ -712,6 +712,54 @@ fn bad_input_is_typed() {
     );
 }
 
+/// `InterpretOptions::validate` refuses exactly what `interpret` refuses for its options, with the
+/// same error, and accepts the rest without reading anything.
+#[test]
+fn validate_agrees_with_interpret_on_the_options() {
+    let range = |b: [f64; 2], c: [f64; 2]| InterpretOptions {
+        axis_ratios: AxisRatioRange {
+            b_over_a: b,
+            c_over_a: c,
+        },
+        ..InterpretOptions::default()
+    };
+    let mut cases = vec![
+        range([0.0, 1.0], [0.1, 1.0]),
+        range([0.8, 0.5], [0.1, 1.0]),
+        range([0.1, 1.0], [f64::NAN, 1.0]),
+        range([0.2, 0.4], [0.5, 0.9]),
+    ];
+    for grid_points in [1, MAX_GRID_POINTS + 1] {
+        cases.push(InterpretOptions {
+            grid_points,
+            ..InterpretOptions::default()
+        });
+    }
+    for axes in [[6.0, 0.0, 3.0], [2.0, 2.0, 2.0]] {
+        cases.push(InterpretOptions {
+            nominal_semi_axes_km: Some(axes),
+            ..InterpretOptions::default()
+        });
+    }
+    for opts in &cases {
+        // By message: a NaN limit makes the errors unequal under `==`.
+        let want = interpret(3.0, 1.0, &[], opts).unwrap_err().to_string();
+        assert_eq!(opts.validate().unwrap_err().to_string(), want, "{opts:?}");
+    }
+    for opts in [
+        InterpretOptions::default(),
+        range([0.3, 0.9], [0.2, 0.6]),
+        InterpretOptions {
+            nominal_semi_axes_km: Some([6.0, 5.0, 3.0]),
+            grid_points: 2,
+            ..InterpretOptions::default()
+        },
+    ] {
+        assert!(interpret(3.0, 1.0, &[], &opts).is_ok());
+        assert_eq!(opts.validate(), Ok(()), "{opts:?}");
+    }
+}
+
 /// Time of a full interpretation (16 readings, 25 x 25 grid, up to 16 solves). Printed, not
 /// asserted (timings depend on the machine); run with `--release -- --ignored --nocapture`.
 #[test]

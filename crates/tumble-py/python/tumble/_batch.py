@@ -97,8 +97,9 @@ def analyze_many(
 ):
     """Analyse every object of ``table`` (module docs); returns a pyarrow Table.
 
-    ``preset``: ``"full"`` (the analysis of ``tumble analyze``) or ``"screen"`` (cheaper, for
-    surveys). ``keep``: input columns copied to the output before the results (default ``id``
+    ``preset``: ``"full"`` (the analysis of ``tumble analyze``), ``"screen"`` (cheaper, for
+    surveys) or ``"quick"`` (a survey's first stage: flags and periods, the reading columns
+    null). ``keep``: input columns copied to the output before the results (default ``id``
     when present). The rows are bit-identical to ``tumble analyze-many`` on the same table.
     """
     pa = _pyarrow()

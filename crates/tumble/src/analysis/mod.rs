@@ -52,6 +52,10 @@ pub struct AnalysisOptions {
     pub max_readings: usize,
     /// The simulated-content ranking.
     pub rank: RankOptions,
+    /// Read the adopted two-period fit physically (default true): its lattice and the ranked
+    /// readings. Off, [`Report::lattice`] is `None` and there are no readings: a screen that
+    /// only flags tumblers and measures their periods, for the objects to be read later.
+    pub readings: bool,
 }
 
 impl Default for AnalysisOptions {
@@ -62,6 +66,7 @@ impl Default for AnalysisOptions {
             max_basis_coef: 2,
             max_readings: 400,
             rank: RankOptions::default(),
+            readings: true,
         }
     }
 }
@@ -186,7 +191,7 @@ impl AnalysisOptions {
         }
         self.search.validate()?;
         // An empty or invalid shape range fails now, not after the fit.
-        interpret(1.0, 2.0, &[], &self.interpret)?;
+        self.interpret.validate()?;
         Ok(())
     }
 }
@@ -278,7 +283,7 @@ pub fn analyze(
         ));
     }
     let (lattice, readings_ranked) = match fit.two.as_ref() {
-        Some(two) if verdict != Verdict::CannotAnswer => {
+        Some(two) if verdict != Verdict::CannotAnswer && opts.readings => {
             readings_of(data, &fit, two, opts, 0.0, &mut notes)?
         }
         _ => (None, Vec::new()),

@@ -165,6 +165,45 @@ fn fit_sinusoids(data: &FitData, freqs: &[f64]) -> Option<SinusoidFit> {
 /// (the residuals of the lines so far): O(N), by centring the columns within each zero-point group
 /// (each fitted block, and the fixed blocks together) and solving the 2 x 2 normal equations.
 fn single_chi2(data: &FitData, resid: &[f64], f_cpd: f64) -> f64 {
+    let cs: Vec<(f64, f64)> = data
+        .t
+        .iter()
+        .map(|&t| {
+            let (s, c) = (TAU * f_cpd * t).sin_cos();
+            (c, s)
+        })
+        .collect();
+    single_chi2_of(data, resid, &cs)
+}
+
+/// [`single_chi2`] at the frequencies `f_first + k step`, `k = 0..n`, the sinusoids advanced from
+/// one frequency to the next by a phasor product (`e^{i 2 pi (f + step) t} = e^{i 2 pi f t}
+/// e^{i 2 pi step t}`) instead of a `sin_cos` per point and frequency. Each product adds an eps or
+/// so to values of size 1, so after `n` steps the sinusoids are good to ~`n` eps; tested against
+/// [`single_chi2`].
+fn single_chi2_scan(data: &FitData, resid: &[f64], f_first: f64, step: f64, n: usize) -> Vec<f64> {
+    let mut z: Vec<(f64, f64)> = Vec::with_capacity(data.len());
+    let mut dz: Vec<(f64, f64)> = Vec::with_capacity(data.len());
+    for &t in &data.t {
+        let (s, c) = (TAU * f_first * t).sin_cos();
+        z.push((c, s));
+        let (s, c) = (TAU * step * t).sin_cos();
+        dz.push((c, s));
+    }
+    let mut out = Vec::with_capacity(n);
+    for k in 0..n {
+        if k > 0 {
+            for (a, d) in z.iter_mut().zip(&dz) {
+                *a = (a.0 * d.0 - a.1 * d.1, a.0 * d.1 + a.1 * d.0);
+            }
+        }
+        out.push(single_chi2_of(data, resid, &z));
+    }
+    out
+}
+
+/// [`single_chi2`] with the sinusoids `(cos, sin)` at every point given.
+fn single_chi2_of(data: &FitData, resid: &[f64], cs: &[(f64, f64)]) -> f64 {
     let ng = data.offset_col.len() + 1;
     let key = |i: usize| {
         let g = data.group[i];
@@ -172,10 +211,8 @@ fn single_chi2(data: &FitData, resid: &[f64], f_cpd: f64) -> f64 {
     };
     // Per group: sum w, w c, w s, w r.
     let mut acc = vec![[0.0f64; 4]; ng];
-    let mut cs = Vec::with_capacity(data.len());
     for i in 0..data.len() {
-        let (s, c) = (TAU * f_cpd * data.t[i]).sin_cos();
-        cs.push((c, s));
+        let (c, s) = cs[i];
         let w = data.w[i];
         let a = &mut acc[key(i)];
         a[0] += w;
@@ -243,12 +280,13 @@ const MAX_ALIASES: usize = 4;
 /// chi-square.
 fn refine_line(data: &FitData, resid: &[f64], f0: f64, step: f64) -> (f64, f64) {
     let mut best = (f64::INFINITY, f0);
-    for i in -REFINE_STEPS..=REFINE_STEPS {
+    let first = f0 - REFINE_STEPS as f64 * step;
+    let scan = single_chi2_scan(data, resid, first, step, (2 * REFINE_STEPS + 1) as usize);
+    for (i, v) in (-REFINE_STEPS..=REFINE_STEPS).zip(scan) {
         let f = f0 + i as f64 * step;
         if f <= 0.0 {
             continue;
         }
-        let v = single_chi2(data, resid, f);
         if v < best.0 {
             best = (v, f);
         }
@@ -270,6 +308,16 @@ fn refine_line(data: &FitData, resid: &[f64], f0: f64, step: f64) -> (f64, f64) 
 
 /// Prewhiten `data` between `fmin_cpd` and `fmax_cpd` (module docs).
 pub fn prewhiten(data: &FitData, fmin_cpd: f64, fmax_cpd: f64) -> Vec<LineEstimate> {
+    prewhiten_at_most(data, fmin_cpd, fmax_cpd, MAX_LINES)
+}
+
+/// [`prewhiten`], stopping after `max_lines` lines (at most `MAX_LINES` = 10).
+pub fn prewhiten_at_most(
+    data: &FitData,
+    fmin_cpd: f64,
+    fmax_cpd: f64,
+    max_lines: usize,
+) -> Vec<LineEstimate> {
     let n = data.len();
     let span = data.span_days();
     let res = 1.0 / span;
@@ -289,7 +337,7 @@ pub fn prewhiten(data: &FitData, fmin_cpd: f64, fmax_cpd: f64) -> Vec<LineEstima
     let mut freqs: Vec<f64> = Vec::new();
     let mut resid = data.y.clone();
     let mut out: Vec<LineEstimate> = Vec::new();
-    for _ in 0..MAX_LINES {
+    for _ in 0..max_lines.min(MAX_LINES) {
         let Ok(series) = TimeSeries::new(data.t.clone(), resid.clone(), err.clone()) else {
             break;
         };
@@ -349,6 +397,27 @@ pub fn prewhiten(data: &FitData, fmin_cpd: f64, fmax_cpd: f64) -> Vec<LineEstima
     out
 }
 
+/// How widely [`relation_lattices`] looks: the cost grows as `pair_lines^2 (1 + 2 aliases)^2`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub struct RelationSearch {
+    /// The strongest lines whose pairs span the trial lattices (default 6).
+    pub pair_lines: usize,
+    /// Window aliases (each side) at which a line is also tried (default 2).
+    pub aliases: usize,
+    /// Most lines prewhitened (default and at most `MAX_LINES` = 10).
+    pub lines: usize,
+}
+
+impl Default for RelationSearch {
+    fn default() -> Self {
+        RelationSearch {
+            pair_lines: RELATION_PAIR_LINES,
+            aliases: RELATION_ALIASES,
+            lines: MAX_LINES,
+        }
+    }
+}
+
 /// A lattice suggested by the lines.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct RelationLattice {
@@ -384,6 +453,7 @@ pub fn relation_lattices(
     fmax_cpd: f64,
     max_out: usize,
     alias_offsets_cpd: &[f64],
+    search: RelationSearch,
 ) -> Vec<RelationLattice> {
     let res = 1.0 / span_days;
     let tol: Vec<f64> = lines
@@ -394,7 +464,7 @@ pub fn relation_lattices(
     // data is often an alias): the positions tried, with their extra description cost.
     let mut shifts: Vec<(f64, f64)> = vec![(0.0, 0.0)];
     let alias_bits = (1.0 + 2.0 * alias_offsets_cpd.len() as f64).ln();
-    for &o in alias_offsets_cpd.iter().take(RELATION_ALIASES) {
+    for &o in alias_offsets_cpd.iter().take(search.aliases) {
         shifts.push((o, alias_bits));
         shifts.push((-o, alias_bits));
     }
@@ -405,7 +475,7 @@ pub fn relation_lattices(
             .filter(|p| p.0 > 0.0)
             .collect()
     };
-    let top = lines.len().min(RELATION_PAIR_LINES);
+    let top = lines.len().min(search.pair_lines);
     let mut found: Vec<RelationLattice> = Vec::new();
     let mut pairs: Vec<(usize, usize, f64, f64)> = Vec::new();
     for a in 0..top {
@@ -501,4 +571,61 @@ pub fn relation_lattices(
     found.sort_by(|a, b| b.score.total_cmp(&a.score));
     found.truncate(max_out);
     found
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{FitData, TAU, single_chi2, single_chi2_scan};
+
+    /// The phasor scan against a `sin_cos` per point. Over a 30-day span at ~5 c/d the phases
+    /// reach ~1000 rad, where `sin_cos` itself is good to ~`1000 eps` = 2e-13 absolute; the 40
+    /// phasor products add ~40 eps. The chi-squares (sums over 300 points of residuals ~0.01 mag
+    /// after removing a 0.1 mag line) then agree to ~1e-11 relative: 1e-9 leaves a hundredfold
+    /// margin and is still far below any difference that moves the scan's minimum.
+    const SCAN_CHI2_REL_TOL: f64 = 1e-9;
+
+    #[test]
+    fn the_phasor_scan_matches_a_sin_cos_per_frequency() {
+        // A portable LCG for irregular times and noise.
+        let mut state = 12345u64;
+        let mut unif = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let n = 300;
+        let t: Vec<f64> = (0..n).map(|_| 30.0 * unif()).collect();
+        let mag: Vec<f64> = t
+            .iter()
+            .map(|&t| 0.1 * (TAU * 4.9 * t).sin() + 0.01 * (unif() - 0.5))
+            .collect();
+        let err = vec![0.01; n];
+        for blocks in [false, true] {
+            let data = FitData::new(&t, &mag, Some(&err)).unwrap();
+            let data = if blocks {
+                let group: Vec<usize> = t.iter().map(|&t| (t / 10.0) as usize).collect();
+                data.with_groups(&group, &[true, false, true]).unwrap()
+            } else {
+                data
+            };
+            let resid = data.y.clone();
+            let (first, step, steps) = (4.8, 0.01, 41);
+            let scan = single_chi2_scan(&data, &resid, first, step, steps);
+            assert_eq!(scan.len(), steps);
+            for (k, &v) in scan.iter().enumerate() {
+                let direct = single_chi2(&data, &resid, first + k as f64 * step);
+                let rel = (v - direct).abs() / direct;
+                assert!(
+                    rel < SCAN_CHI2_REL_TOL,
+                    "blocks {blocks}, step {k}: scan {v}, direct {direct}, rel {rel:e}"
+                );
+            }
+            // The scan finds the line.
+            let best = (0..steps)
+                .min_by(|&a, &b| scan[a].total_cmp(&scan[b]))
+                .unwrap();
+            assert_eq!(best, 10, "the minimum is at 4.9 c/d");
+        }
+    }
 }

@@ -64,6 +64,26 @@ pub struct SearchOptions {
     pub global_fmax_cpd: Option<f64>,
     /// Seed two-period fits from the integer relations of the prewhitened lines (default true).
     pub line_seeds: bool,
+    /// Strongest peaks of the periodogram of the best single-period fit's residuals, each paired
+    /// with that fit's frequency as a two-period seed (default 0). A line of the second period
+    /// `j f1 + k f2` with `k = +-1` spans, with `f1`, the lattice of `(f1, f2)` itself: one
+    /// prewhitening step finds the second period's lattice without the prewhitened lines' cost.
+    pub residual_seeds: usize,
+    /// Base candidates whose single-period scan is refined by Levenberg-Marquardt, the best by
+    /// their scan's chi-square (default `usize::MAX`: all).
+    pub single_refined: usize,
+    /// Seed pairs whose two-period box scan is refined by Levenberg-Marquardt, the best by their
+    /// scan's chi-square (default `usize::MAX`: all). Relation seeds are always refined.
+    pub pairs_refined: usize,
+    /// Refit the double-peaked alternative of a single-peaked fit and the best two-period
+    /// candidate at one order, the lowest BIC of the linear fits at their frequencies, by one
+    /// Levenberg-Marquardt (default false: every order is refined and the lowest BIC wins). The
+    /// single-period refit always works this way (and, lean, reuses the candidate when its order
+    /// is the scan's). A two-period candidate must then also be
+    /// non-degenerate at `max_order`, the highest order it may be reported at.
+    pub lean_refits: bool,
+    /// How widely the relations of the prewhitened lines are searched.
+    pub relations: lines::RelationSearch,
 }
 
 impl Default for SearchOptions {
@@ -83,6 +103,11 @@ impl Default for SearchOptions {
             global_scan: false,
             global_fmax_cpd: None,
             line_seeds: true,
+            residual_seeds: 0,
+            single_refined: usize::MAX,
+            pairs_refined: usize::MAX,
+            lean_refits: false,
+            relations: lines::RelationSearch::default(),
         }
     }
 }
@@ -141,6 +166,19 @@ impl SearchOptions {
         }
         if self.max_candidates == 0 {
             return bad("max_candidates", 0.0, "must be at least 1");
+        }
+        if self.single_refined == 0 {
+            return bad("single_refined", 0.0, "must be at least 1");
+        }
+        if self.pairs_refined == 0 {
+            return bad("pairs_refined", 0.0, "must be at least 1");
+        }
+        if self.residual_seeds > MAX_RESIDUAL_SEEDS {
+            return bad(
+                "residual_seeds",
+                self.residual_seeds as f64,
+                "must be at most MAX_RESIDUAL_SEEDS (10)",
+            );
         }
         let w = self.box_half_width_resolutions;
         let s = self.box_step_resolutions;
@@ -324,16 +362,25 @@ pub fn analyze(
         n_offsets: data.n_offsets(),
         terms: terms(SINGLE_SCAN_ORDER.min(opts.single_max_order), false),
     };
-    let mut single_candidates: Vec<Fit> = bases
+    // Each base's scan, then Levenberg-Marquardt from the best `single_refined` scans (in base
+    // order, so that ties keep it).
+    let scans: Vec<Option<(f64, f64)>> = bases
         .par_iter()
-        .filter_map(|&f0| {
+        .map(|&f0| {
             let steps = (opts.box_half_width_resolutions / SINGLE_SCAN_STEP).round() as i64;
-            let best = (-steps..=steps)
+            (-steps..=steps)
                 .map(|i| f0 + i as f64 * SINGLE_SCAN_STEP * res)
                 .filter(|&f| f >= fmin_base)
                 .filter_map(|f| model::chi2_at(data, &single_layout, &[f]).map(|c| (c, f)))
-                .min_by(|a, b| a.0.total_cmp(&b.0))?;
-            fit(data, &[best.1], single_layout.terms.len(), true)
+                .min_by(|a, b| a.0.total_cmp(&b.0))
+        })
+        .collect();
+    let chosen = best_indices(&scans, opts.single_refined, |s| s.map(|(c, _)| c));
+    let mut single_candidates: Vec<Fit> = chosen
+        .par_iter()
+        .filter_map(|&i| {
+            let (_, f) = scans[i]?;
+            fit(data, &[f], single_layout.terms.len(), true)
                 .ok()
                 .filter(|fit| fit.freqs_cpd[0] >= fmin_base)
         })
@@ -358,6 +405,10 @@ pub fn analyze(
                 })
                 .min_by(|a, b| a.0.total_cmp(&b.0))?
                 .1;
+            if opts.lean_refits && order == c.order {
+                // Already refined at that order.
+                return Some((*c).clone());
+            }
             fit(data, &c.freqs_cpd, order, true).ok()
         })
         .filter(|f| f.freqs_cpd[0] >= fmin_base)
@@ -374,9 +425,23 @@ pub fn analyze(
     // A large-amplitude single-peaked fit is half of a double-peaked rotation lightcurve.
     let (maxima, amplitude) = single.maxima_per_cycle();
     let (single, single_monomodal) = if maxima == 1 && amplitude > MONOMODAL_MAX_AMPLITUDE_MAG {
-        let doubled = (1..=opts.single_max_order.max(2 * single.order))
-            .filter_map(|order| fit(data, &[0.5 * single.freqs_cpd[0]], order, true).ok())
-            .min_by(|a, b| a.bic.total_cmp(&b.bic));
+        let f_half = 0.5 * single.freqs_cpd[0];
+        let orders = 1..=opts.single_max_order.max(2 * single.order);
+        let doubled = if opts.lean_refits {
+            orders
+                .filter_map(|order| {
+                    let layout = Layout::new(data, order, &[f_half]);
+                    let p = layout.n_linear() + 1;
+                    model::chi2_at(data, &layout, &[f_half])
+                        .map(|x| (super::bic(x, data.len(), p), order))
+                })
+                .min_by(|a, b| a.0.total_cmp(&b.0))
+                .and_then(|(_, order)| fit(data, &[f_half], order, true).ok())
+        } else {
+            orders
+                .filter_map(|order| fit(data, &[f_half], order, true).ok())
+                .min_by(|a, b| a.bic.total_cmp(&b.bic))
+        };
         match doubled {
             Some(d) => (d, Some(single)),
             None => (single, None),
@@ -386,12 +451,42 @@ pub fn analyze(
     };
 
     // 3. Two periods.
+    // A lean search refines its candidates below `max_order` and may report them at it: a pair
+    // degenerate at `max_order` is neither scanned nor refined, since it spans the harmonics of one period there.
+    let accept_order = if opts.lean_refits {
+        opts.max_order
+    } else {
+        opts.order
+    };
+    let scan_order = if opts.lean_refits {
+        opts.max_order
+    } else {
+        opts.search_order
+    };
     let min_comb = SEARCH_MIN_COMBINATION_RESOLUTIONS * res;
     let mut pairs = Vec::new();
     for (i, &a) in bases.iter().enumerate() {
         for &b in &bases[i + 1..] {
             let (lo, hi) = if a < b { (a, b) } else { (b, a) };
-            if min_combination_cpd(lo, hi, opts.search_order) >= min_comb {
+            if min_combination_cpd(lo, hi, scan_order) >= min_comb {
+                pairs.push([lo, hi]);
+            }
+        }
+    }
+    // Pairs of the single fit's frequency with the strongest lines of its residuals.
+    if opts.residual_seeds > 0 {
+        let f_single = single.freqs_cpd[0];
+        for r in residual_peaks(data, &single, &grid, &ls_opts, span, opts.residual_seeds) {
+            let (lo, hi) = if f_single < r {
+                (f_single, r)
+            } else {
+                (r, f_single)
+            };
+            let known = pairs.iter().any(|p: &[f64; 2]| {
+                (p[0] - lo).abs() < SAME_BASE_RESOLUTIONS * res
+                    && (p[1] - hi).abs() < SAME_BASE_RESOLUTIONS * res
+            });
+            if lo >= fmin_base && !known && min_combination_cpd(lo, hi, scan_order) >= min_comb {
                 pairs.push([lo, hi]);
             }
         }
@@ -399,9 +494,9 @@ pub fn analyze(
     progress.start(pairs.len() as u64);
 
     let steps = (opts.box_half_width_resolutions / opts.box_step_resolutions).round() as i64;
-    let mut candidates: Vec<Candidate> = pairs
+    let box_scans: Vec<Option<(f64, [f64; 2])>> = pairs
         .par_iter()
-        .filter_map(|&[a, b]| {
+        .map(|&[a, b]| {
             let mut best: Option<(f64, [f64; 2])> = None;
             for i in -steps..=steps {
                 let f1 = a + i as f64 * opts.box_step_resolutions * res;
@@ -409,7 +504,7 @@ pub fn analyze(
                     let f2 = b + k as f64 * opts.box_step_resolutions * res;
                     if f1 < fmin_base
                         || f2 < fmin_base
-                        || min_combination_cpd(f1, f2, opts.search_order) < min_comb
+                        || min_combination_cpd(f1, f2, scan_order) < min_comb
                     {
                         continue;
                     }
@@ -421,23 +516,19 @@ pub fn analyze(
                     }
                 }
             }
-            let out = best.and_then(|(_, f)| {
-                let fit = fit(data, &f, opts.order, true).ok()?;
-                let (f1, f2) = (fit.freqs_cpd[0], fit.freqs_cpd[1]);
-                let ok = f1 >= fmin_base
-                    && f2 >= fmin_base
-                    && min_combination_cpd(f1, f2, opts.order) >= min_comb;
-                ok.then(|| Candidate::new(normalise_pair(fit), [a, b]))
-            });
-            progress.advance(1);
-            out
+            best
         })
         .collect();
-    // Seeds from the relations of the prewhitened lines: straight to Levenberg-Marquardt (the
-    // relation fixes each base to a fraction of 1/T).
+    // Seeds from the relations of the prewhitened lines: no scan (the relation fixes each base to
+    // a fraction of 1/T).
     let found_lines = if opts.line_seeds {
         // Lines may lie below the lowest base (a base is a lattice vector, a line any point).
-        lines::prewhiten(data, (0.5 * fmin_base).max(0.5 * res), fmax_cpd)
+        lines::prewhiten_at_most(
+            data,
+            (0.5 * fmin_base).max(0.5 * res),
+            fmax_cpd,
+            opts.relations.lines,
+        )
     } else {
         Vec::new()
     };
@@ -448,23 +539,52 @@ pub fn analyze(
         fmax_cpd,
         RELATION_CANDIDATES,
         &alias_offsets_cpd,
+        opts.relations,
     );
     let relation_seeds: Vec<[f64; 2]> = relations
         .iter()
-        .filter_map(|r| searchable_basis(r.g_cpd, fmin_base, min_comb, opts.order))
+        .filter_map(|r| searchable_basis(r.g_cpd, fmin_base, min_comb, accept_order))
         .collect();
-    let from_relations: Vec<Candidate> = relation_seeds
+    // Every start, box scans first and relation seeds after (the order of the candidates): its
+    // point, its seed and the chi-square that chooses the `pairs_refined` refined (a relation
+    // seed's at its point, infinite when that fit is singular: such seeds come last).
+    let mut starts: Vec<Option<Start>> = box_scans
+        .iter()
+        .zip(&pairs)
+        .map(|(s, &pair)| s.map(|(c, f)| (c, f, pair)))
+        .collect();
+    let relation_chi2 = |f: [f64; 2]| {
+        if opts.pairs_refined == usize::MAX {
+            return f64::INFINITY;
+        }
+        let layout = Layout::new(data, opts.search_order, &f);
+        model::chi2_at(data, &layout, &f).unwrap_or(f64::INFINITY)
+    };
+    starts.extend(
+        relation_seeds
+            .iter()
+            .map(|&f| Some((relation_chi2(f), f, f))),
+    );
+    let chosen = best_indices(&starts, opts.pairs_refined, |s| s.map(|(c, _, _)| c));
+    let n_pairs = pairs.len();
+    progress.advance((n_pairs - chosen.iter().filter(|&&i| i < n_pairs).count()) as u64);
+    let mut candidates: Vec<Candidate> = chosen
         .par_iter()
-        .filter_map(|&f| {
-            let fit = fit(data, &f, opts.order, true).ok()?;
-            let (f1, f2) = (fit.freqs_cpd[0], fit.freqs_cpd[1]);
-            (f1 >= fmin_base
-                && f2 >= fmin_base
-                && min_combination_cpd(f1, f2, opts.order) >= min_comb)
-                .then(|| Candidate::new(normalise_pair(fit), f))
+        .filter_map(|&i| {
+            let out = starts[i].and_then(|(_, f, seed)| {
+                let fit = fit(data, &f, opts.order, true).ok()?;
+                let (f1, f2) = (fit.freqs_cpd[0], fit.freqs_cpd[1]);
+                let ok = f1 >= fmin_base
+                    && f2 >= fmin_base
+                    && min_combination_cpd(f1, f2, accept_order) >= min_comb;
+                ok.then(|| Candidate::new(normalise_pair(fit), seed))
+            });
+            if i < n_pairs {
+                progress.advance(1);
+            }
+            out
         })
         .collect();
-    candidates.extend(from_relations);
     let mut global_evaluations = 0;
     if opts.global_scan {
         let fmax = opts
@@ -479,7 +599,7 @@ pub fn analyze(
                 let (f1, f2) = (fit.freqs_cpd[0], fit.freqs_cpd[1]);
                 (f1 >= fmin_base
                     && f2 >= fmin_base
-                    && min_combination_cpd(f1, f2, opts.order) >= min_comb)
+                    && min_combination_cpd(f1, f2, accept_order) >= min_comb)
                     .then(|| Candidate::new(normalise_pair(fit), f))
             })
             .collect();
@@ -540,6 +660,21 @@ pub fn analyze(
     let kept = lead_kept;
     let two = kept.first().and_then(|best| {
         let top = best_high_order.unwrap_or(opts.order).max(opts.order);
+        if opts.lean_refits {
+            // `best_order` is the linear BIC's choice in 2..=max_order; at `order` the candidate
+            // is already refined.
+            let order = best.best_order;
+            let f = if order == best.fit.order {
+                Some(best.fit.clone())
+            } else {
+                fit(data, &best.fit.freqs_cpd, order, true).ok()
+            };
+            return f
+                .filter(|f| {
+                    min_combination_cpd(f.freqs_cpd[0], f.freqs_cpd[1], f.order) >= min_comb
+                })
+                .map(normalise_pair);
+        }
         (2..=top)
             .filter_map(|order| fit(data, &best.fit.freqs_cpd, order, true).ok())
             .filter(|f| min_combination_cpd(f.freqs_cpd[0], f.freqs_cpd[1], f.order) >= min_comb)
@@ -595,6 +730,59 @@ const HIGH_ORDER_CANDIDATES: usize = 4;
 /// A higher order is tried only with at least this many points per parameter (below it the
 /// linear fit of a gapped series is ill-conditioned and its BIC unreliable).
 const HIGH_ORDER_POINTS_PER_PARAMETER: usize = 6;
+
+/// A two-period start: the chi-square that ranks it, its point, and its seed pair.
+type Start = (f64, [f64; 2], [f64; 2]);
+
+/// Most [`SearchOptions::residual_seeds`].
+pub const MAX_RESIDUAL_SEEDS: usize = 10;
+
+/// The indices of the `k` smallest keys (`None` never chosen), in index order: a tie keeps the
+/// earlier index, so the choice does not depend on the thread schedule.
+fn best_indices<T>(items: &[T], k: usize, key: impl Fn(&T) -> Option<f64>) -> Vec<usize> {
+    let mut keyed: Vec<(f64, usize)> = items
+        .iter()
+        .enumerate()
+        .filter_map(|(i, t)| key(t).map(|c| (c, i)))
+        .collect();
+    if k < keyed.len() {
+        keyed.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        keyed.truncate(k);
+    }
+    let mut idx: Vec<usize> = keyed.into_iter().map(|(_, i)| i).collect();
+    idx.sort_unstable();
+    idx
+}
+
+/// The strongest peaks (c/d) of the periodogram of `single`'s residuals on `grid`.
+fn residual_peaks(
+    data: &FitData,
+    single: &Fit,
+    grid: &FreqGrid,
+    ls_opts: &LombScargleOptions,
+    span: f64,
+    k: usize,
+) -> Vec<f64> {
+    let resid = single.residuals_mag(data);
+    let Ok(series) = TimeSeries::new(
+        data.centered_t().to_vec(),
+        resid,
+        data.has_errors()
+            .then(|| data.weights().iter().map(|w| 1.0 / w.sqrt()).collect()),
+    ) else {
+        return Vec::new();
+    };
+    let Ok(pg) = lomb_scargle(&series, grid, ls_opts) else {
+        return Vec::new();
+    };
+    let mut peak_opts = PeakOptions::for_span(span);
+    peak_opts.min_snr = 1.0;
+    peak_opts.max_peaks = k;
+    peak_opts.noise_window_cpd = peak_opts.noise_window_cpd.max(8.0 / span);
+    find_peaks(&pg.grid, pg.power(), None, &peak_opts)
+        .map(|p| p.into_iter().take(k).map(|p| p.freq_cpd).collect())
+        .unwrap_or_default()
+}
 
 /// Relation lattices that seed fits.
 const RELATION_CANDIDATES: usize = 8;
@@ -717,4 +905,26 @@ fn dedupe(fits: &mut Vec<Fit>, res: f64) {
         }
     }
     *fits = kept;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::best_indices;
+
+    /// The `k` smallest keys in index order; ties keep the earlier index; `None` is never
+    /// chosen; `k` beyond the keyed items returns them all.
+    #[test]
+    fn best_indices_choose_the_smallest_in_index_order() {
+        let keys = [Some(3.0), None, Some(1.0), Some(2.0), Some(1.0), Some(0.5)];
+        assert_eq!(best_indices(&keys, 1, |k| *k), vec![5]);
+        assert_eq!(best_indices(&keys, 2, |k| *k), vec![2, 5]);
+        // A tie for the third place goes to the earlier index (2 before 4).
+        assert_eq!(best_indices(&keys, 3, |k| *k), vec![2, 4, 5]);
+        assert_eq!(best_indices(&keys, 5, |k| *k), vec![0, 2, 3, 4, 5]);
+        assert_eq!(best_indices(&keys, usize::MAX, |k| *k), vec![0, 2, 3, 4, 5]);
+        assert_eq!(
+            best_indices(&[None::<f64>; 3], 2, |k| *k),
+            Vec::<usize>::new()
+        );
+    }
 }
