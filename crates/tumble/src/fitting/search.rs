@@ -72,15 +72,16 @@ pub struct SearchOptions {
     /// Base candidates whose single-period scan is refined by Levenberg-Marquardt, the best by
     /// their scan's chi-square (default `usize::MAX`: all).
     pub single_refined: usize,
-    /// Seed pairs whose two-period box scan is refined by Levenberg-Marquardt, the best by their
-    /// scan's chi-square (default `usize::MAX`: all). Relation seeds are always refined.
+    /// Two-period starts refined by Levenberg-Marquardt (default `usize::MAX`: all): the box
+    /// scans, by their best chi-square, and the relation seeds, by the chi-square at their point
+    /// (both at `search_order`), ranked together and the best kept.
     pub pairs_refined: usize,
     /// Refit the double-peaked alternative of a single-peaked fit and the best two-period
     /// candidate at one order, the lowest BIC of the linear fits at their frequencies, by one
     /// Levenberg-Marquardt (default false: every order is refined and the lowest BIC wins). The
     /// single-period refit always works this way (and, lean, reuses the candidate when its order
-    /// is the scan's). A two-period candidate must then also be
-    /// non-degenerate at `max_order`, the highest order it may be reported at.
+    /// is the scan's). A two-period pair must then also be non-degenerate at `max_order`, the
+    /// highest order it may be reported at, to be scanned or refined.
     pub lean_refits: bool,
     /// How widely the relations of the prewhitened lines are searched.
     pub relations: lines::RelationSearch,
@@ -452,7 +453,8 @@ pub fn analyze(
 
     // 3. Two periods.
     // A lean search refines its candidates below `max_order` and may report them at it: a pair
-    // degenerate at `max_order` is neither scanned nor refined, since it spans the harmonics of one period there.
+    // degenerate at `max_order` is neither scanned nor refined, since there it spans the
+    // harmonics of one period.
     let accept_order = if opts.lean_refits {
         opts.max_order
     } else {
@@ -547,7 +549,8 @@ pub fn analyze(
         .collect();
     // Every start, box scans first and relation seeds after (the order of the candidates): its
     // point, its seed and the chi-square that chooses the `pairs_refined` refined (a relation
-    // seed's at its point, infinite when that fit is singular: such seeds come last).
+    // seed's at its point; infinite when that fit is singular, so that such seeds come last, and
+    // when every start is refined anyway).
     let mut starts: Vec<Option<Start>> = box_scans
         .iter()
         .zip(&pairs)

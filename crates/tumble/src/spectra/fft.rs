@@ -68,28 +68,13 @@ pub(crate) fn fft_plan(
     len: usize,
     direction: rustfft::FftDirection,
 ) -> std::sync::Arc<dyn rustfft::Fft<f64>> {
-    type Plans = Vec<(
-        usize,
-        rustfft::FftDirection,
+    static PLANS: super::cache::RecentCache<
+        (usize, rustfft::FftDirection),
         std::sync::Arc<dyn rustfft::Fft<f64>>,
-    )>;
-    static PLANS: std::sync::OnceLock<std::sync::Mutex<Plans>> = std::sync::OnceLock::new();
-    let plans = PLANS.get_or_init(|| std::sync::Mutex::new(Vec::new()));
-    {
-        // A poisoned lock only means another thread panicked; the cached plans are immutable.
-        let mut c = plans.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some(i) = c.iter().position(|(l, d, _)| *l == len && *d == direction) {
-            let p = c.remove(i);
-            let fft = p.2.clone();
-            c.insert(0, p);
-            return fft;
-        }
-    }
-    let fft = rustfft::FftPlanner::new().plan_fft(len, direction);
-    let mut c = plans.lock().unwrap_or_else(|e| e.into_inner());
-    c.insert(0, (len, direction, fft.clone()));
-    c.truncate(FFT_PLAN_CACHE);
-    fft
+    > = super::cache::RecentCache::new(FFT_PLAN_CACHE);
+    PLANS.get_or_make((len, direction), || {
+        rustfft::FftPlanner::new().plan_fft(len, direction)
+    })
 }
 
 /// FFT plans kept, most recent first.

@@ -7,6 +7,7 @@
 
 // Tuning constants are private to the crate (documented where they are defined), except those
 // the integration tests write their bounds in.
+mod cache;
 mod grid;
 pub use grid::{FreqGrid, SpectraError};
 pub(crate) use grid::{MAX_GRID_LEN, check_grid};

@@ -47,7 +47,7 @@
 //! parallel chunks whose grids are summed in chunk order, so the result does not depend on the
 //! number of threads either.
 
-use std::sync::{Arc, Mutex, OnceLock};
+use std::sync::Arc;
 
 use num_complex::Complex64;
 use rayon::prelude::*;
@@ -132,25 +132,9 @@ impl std::fmt::Debug for Plan {
 /// among the [`PLAN_CACHE`] most recent). `modes >= 2`, `kc < modes`, `2 <= w <=`
 /// [`MAX_HALF_WIDTH`].
 pub(crate) fn plan(modes: usize, kc: usize, w: usize) -> Arc<Plan> {
-    static CACHE: OnceLock<Mutex<Vec<Arc<Plan>>>> = OnceLock::new();
-    let cache = CACHE.get_or_init(|| Mutex::new(Vec::new()));
-    {
-        // A poisoned lock only means another thread panicked; the cached plans are immutable.
-        let mut c = cache.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some(i) = c
-            .iter()
-            .position(|p| (p.modes, p.kc, p.msp) == (modes, kc, w))
-        {
-            let p = c.remove(i);
-            c.insert(0, p.clone());
-            return p;
-        }
-    }
-    let p = Arc::new(Plan::new(modes, kc, w));
-    let mut c = cache.lock().unwrap_or_else(|e| e.into_inner());
-    c.insert(0, p.clone());
-    c.truncate(PLAN_CACHE);
-    p
+    static CACHE: super::cache::RecentCache<(usize, usize, usize), Arc<Plan>> =
+        super::cache::RecentCache::new(PLAN_CACHE);
+    CACHE.get_or_make((modes, kc, w), || Arc::new(Plan::new(modes, kc, w)))
 }
 
 impl Plan {
