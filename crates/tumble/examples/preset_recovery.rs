@@ -12,7 +12,7 @@
 
 use std::time::Instant;
 
-use tumble::batch::{self, ObjectRow, Objects, Preset, SurveyTruth};
+use tumble::batch::{self, ObjectRow, Preset, SurveyTruth};
 use tumble::progress::NoProgress;
 use tumble::recovery::{LatticeMatch, Rate, lattice_match};
 
@@ -101,14 +101,7 @@ fn main() {
         .map(|p| Preset::from_name(p).unwrap_or_else(|e| panic!("{e}")))
         .collect();
     let survey = batch::synthetic_survey(n, first, points, seed, &NoProgress);
-    let objects = Objects::new(
-        &survey.offsets,
-        &survey.t_days,
-        &survey.mag,
-        Some(&survey.mag_err),
-        None,
-    )
-    .expect("the survey's layout");
+    let objects = survey.objects();
     println!(
         "{} objects of the synthetic survey (seed {seed}, cases {first}..), at most {points} points, one core",
         objects.len()

@@ -325,10 +325,7 @@ pub fn analyze(
         ..LombScargleOptions::default()
     };
     let periodogram = lomb_scargle(&series, &grid, &ls_opts)?;
-    let mut peak_opts = PeakOptions::for_span(span);
-    peak_opts.min_snr = 1.0;
-    peak_opts.max_peaks = opts.seed_peaks.max(1);
-    peak_opts.noise_window_cpd = peak_opts.noise_window_cpd.max(8.0 * res);
+    let peak_opts = seed_peak_options(span, opts.seed_peaks.max(1));
     let peaks = if opts.seed_peaks > 0 {
         find_peaks(&periodogram.grid, periodogram.power(), None, &peak_opts)?
     } else {
@@ -397,15 +394,7 @@ pub fn analyze(
         .par_iter()
         .filter_map(|c| {
             let f = c.freqs_cpd[0];
-            let order = (1..=opts.single_max_order)
-                .filter_map(|order| {
-                    let layout = Layout::new(data, order, &[f]);
-                    let p = layout.n_linear() + 1;
-                    model::chi2_at(data, &layout, &[f])
-                        .map(|x| (super::bic(x, data.len(), p), order))
-                })
-                .min_by(|a, b| a.0.total_cmp(&b.0))?
-                .1;
+            let order = best_single_order(data, f, 1..=opts.single_max_order)?;
             if opts.lean_refits && order == c.order {
                 // Already refined at that order.
                 return Some((*c).clone());
@@ -429,15 +418,8 @@ pub fn analyze(
         let f_half = 0.5 * single.freqs_cpd[0];
         let orders = 1..=opts.single_max_order.max(2 * single.order);
         let doubled = if opts.lean_refits {
-            orders
-                .filter_map(|order| {
-                    let layout = Layout::new(data, order, &[f_half]);
-                    let p = layout.n_linear() + 1;
-                    model::chi2_at(data, &layout, &[f_half])
-                        .map(|x| (super::bic(x, data.len(), p), order))
-                })
-                .min_by(|a, b| a.0.total_cmp(&b.0))
-                .and_then(|(_, order)| fit(data, &[f_half], order, true).ok())
+            best_single_order(data, f_half, orders)
+                .and_then(|order| fit(data, &[f_half], order, true).ok())
         } else {
             orders
                 .filter_map(|order| fit(data, &[f_half], order, true).ok())
@@ -757,6 +739,34 @@ fn best_indices<T>(items: &[T], k: usize, key: impl Fn(&T) -> Option<f64>) -> Ve
     idx
 }
 
+/// The peak search of the seed periodograms: every local maximum above the noise, the `k`
+/// strongest, the noise from a window of at least `8/T`.
+fn seed_peak_options(span: f64, k: usize) -> PeakOptions {
+    let mut o = PeakOptions::for_span(span);
+    o.min_snr = 1.0;
+    o.max_peaks = k;
+    // As `8 res` with `res = 1/span`, the seed search's own expression (the same bits).
+    o.noise_window_cpd = o.noise_window_cpd.max(8.0 * (1.0 / span));
+    o
+}
+
+/// The order in `orders` whose linear single-period fit at `f` has the lowest BIC (the first of
+/// equal ones).
+fn best_single_order(
+    data: &FitData,
+    f: f64,
+    orders: std::ops::RangeInclusive<usize>,
+) -> Option<usize> {
+    orders
+        .filter_map(|order| {
+            let layout = Layout::new(data, order, &[f]);
+            let p = layout.n_linear() + 1;
+            model::chi2_at(data, &layout, &[f]).map(|x| (super::bic(x, data.len(), p), order))
+        })
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, order)| order)
+}
+
 /// The strongest peaks (c/d) of the periodogram of `single`'s residuals on `grid`.
 fn residual_peaks(
     data: &FitData,
@@ -778,11 +788,7 @@ fn residual_peaks(
     let Ok(pg) = lomb_scargle(&series, grid, ls_opts) else {
         return Vec::new();
     };
-    let mut peak_opts = PeakOptions::for_span(span);
-    peak_opts.min_snr = 1.0;
-    peak_opts.max_peaks = k;
-    peak_opts.noise_window_cpd = peak_opts.noise_window_cpd.max(8.0 / span);
-    find_peaks(&pg.grid, pg.power(), None, &peak_opts)
+    find_peaks(&pg.grid, pg.power(), None, &seed_peak_options(span, k))
         .map(|p| p.into_iter().take(k).map(|p| p.freq_cpd).collect())
         .unwrap_or_default()
 }
